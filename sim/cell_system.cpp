@@ -33,7 +33,7 @@ CellSystem::CellSystem(const CellConfig& config)
   tlm_utils::tlm_quantumkeeper::set_global_quantum(Clocks::time(Clocks::from_ns(config_.quantum_ns)));
 
   mic_ = std::make_unique<Mic>("mic", config_, storage_, reservations_);
-  eib_ = std::make_unique<Eib>("eib", config_, clocks_);
+  eib_ = std::make_unique<Eib>("eib", config_, clocks_, control_);
   eib_->memory.bind(mic_->socket);
   eib_->set_address_map(AddressMap::cell(storage_.capacity(), config_.spe_count));
   storage_.map_spe_areas(config_.spe_count);  // the DMA checker accepts SPE-area EAs

@@ -3,11 +3,10 @@
 #include <algorithm>
 
 #include "sim/bus_request.h"
-#include "sim/sanitizer_stack.h"
 
 namespace cellrt::sim {
 
-Eib::Eib(sc_core::sc_module_name name, const CellConfig& config, const Clocks& clocks)
+Eib::Eib(sc_core::sc_module_name name, const CellConfig& config, const Clocks& clocks, RunControl& control)
     : sc_core::sc_module(name),
       units("units"),
       memory("memory"),
@@ -20,7 +19,8 @@ Eib::Eib(sc_core::sc_module_name name, const CellConfig& config, const Clocks& c
       // bisection, so a few hundred stale entries cost little, and dropping them touches
       // every port and ring.
       forget_interval_(clocks.bus_cycles(1600)),
-      data_(config, clocks) {
+      data_(config, clocks),
+      control_(control) {
   units.register_b_transport(this, &Eib::b_transport);
   units.register_transport_dbg(this, &Eib::transport_dbg);
 }
@@ -42,10 +42,11 @@ void Eib::connect_unit(tlm::tlm_initiator_socket<>& socket, int unit) {
 
 int Eib::initiator_of(int id) {
   if (id < 0 || static_cast<size_t>(id) >= unit_of_socket_.size()) {
-    resync_sanitizer_stack();  // SC_REPORT_ERROR throws (sim/sanitizer_stack.h)
-    SC_REPORT_ERROR("/cellrt/eib", ("a transaction arrived on EIB socket " + std::to_string(id) +
-                                    ", which no unit is connected to: its initiator is unknown")
-                                       .c_str());
+    // The run fails (its error is this text) and the initiator gets an error response; no
+    // SC_REPORT_ERROR: its exception would be rethrown by SystemC on the scheduler's stack.
+    control_.fail("a transaction arrived on EIB socket " + std::to_string(id) +
+                      ", which no unit is connected to: its initiator is unknown",
+                  FaultKind::kOther);
     return -1;
   }
   return unit_of_socket_[static_cast<size_t>(id)];

@@ -31,6 +31,7 @@
 #include "sim/cell_config.h"
 #include "sim/clocks.h"
 #include "sim/eib_data_arbiter.h"
+#include "sim/run_control.h"
 #include "sim/unit_id.h"
 
 namespace cellrt::sim {
@@ -53,7 +54,8 @@ class Eib : public sc_core::sc_module {
   tlm_utils::multi_passthrough_initiator_socket<Eib> problem_states;
   tlm_utils::multi_passthrough_initiator_socket<Eib> privilege2_states;
 
-  Eib(sc_core::sc_module_name name, const CellConfig& config, const Clocks& clocks);
+  // A transaction on an unconnected socket fails the run through `control`.
+  Eib(sc_core::sc_module_name name, const CellConfig& config, const Clocks& clocks, RunControl& control);
 
   // Binds a unit's initiator socket to `units` and records which unit it is.
   void connect_unit(tlm::tlm_initiator_socket<>& socket, int unit);
@@ -95,6 +97,7 @@ class Eib : public sc_core::sc_module {
   Femtos forgotten_up_to_ = 0;
   BusyResource command_bus_;
   EibDataArbiter data_;
+  RunControl& control_;
   uint64_t packets_ = 0;
   uint64_t bytes_ = 0;
 };
