@@ -77,16 +77,14 @@ set(CELLRT_SPU_SANITIZE_COMPILE_FLAGS -mllvm -asan-instrumentation-with-call-thr
 # The checked build's (the DMA race checker's) in the same configuration: still ASan, so that
 # clang optimises the code exactly as in the timed build (functions marked sanitize_address are
 # optimised differently before the timing pass runs, and the race tests assert the same
-# simulated cycles with and without the checker), but with ASan's checks outlined (a call to
-# __asan_loadN/__asan_storeN per access instead of the inline shadow test) and without its
-# global redzones and registration. Both keep the image near the release checked build's (the
-# render program: 228 KB with the timed build's flags, 170 KB with these, 165 KB in release,
-# of the 256 KB LS that must also hold a stack and a scene). Global overflows are caught in the
-# timed and native builds of the same sources; the checked build still checks every access
-# against ASan's shadow (stack redzones, use after scope, memory ASan knows is unaddressable),
-# and its LS accesses against the DMAs in flight (docs/architecture.md, "The sanitizer configuration").
+# simulated cycles with and without the checker), but with none of ASan's load, store and stack
+# instrumentation and without its global redzones and registration: the checked build is the
+# race checker's, and ASan checks the same sources in the timed and native builds. With ASan's
+# checks (as calls) the render program's checked image was 245,608 bytes once its ray packets
+# were on, more than the 256 KB LS less the 32 KB stack holds with a scene; without them
+# 200,424 (docs/architecture.md, "The sanitizer configuration").
 set(CELLRT_SPU_CHECKED_SANITIZE_FLAGS ${CELLRT_SPU_TIMED_SANITIZE_FLAGS} ${CELLRT_SPU_SANITIZE_COMPILE_FLAGS}
-    -mllvm -asan-globals=0)
+    -mllvm -asan-globals=0 -mllvm -asan-instrument-reads=0 -mllvm -asan-instrument-writes=0 -mllvm -asan-stack=0)
 
 function(cellrt_add_spu_program name)
   cmake_parse_arguments(ARG "" "" "SOURCES;INCLUDES;DEFINES;OPTIONS;CXX_FORCE_INCLUDES;UNTIMED_SOURCES" ${ARGN})
@@ -289,9 +287,11 @@ function(cellrt_add_timed_spu_module name)
   # native build does: each of the checker's site records points at its file and function
   # names, one .rela.dyn entry (24 B) each unpacked — 49 KB for render_spu, which the LS budget
   # counts as image and which left no LS for a scene. The relocations are the host loader's
-  # bookkeeping, not SPU code; the timed build keeps its layout (tests pin its LS figures).
+  # bookkeeping, not SPU code. The timed build keeps its layout in release (tests pin its LS
+  # figures); under the sanitizers it is packed too: ASan's relocations were 60 KB of the
+  # render program's 245,568-byte timed image (188,224 packed), which left no LS for a scene.
   set(link_relr "")
-  if(ARG_CHECKED)
+  if(ARG_CHECKED OR CELLRT_SANITIZE)
     set(link_relr -Wl,-z,pack-relative-relocs)
   endif()
   add_custom_command(

@@ -59,7 +59,10 @@ if(CELLRT_SANITIZE)
   # Under ASan+UBSan the native (g++) build of the render program outgrew the 256 KB LS
   # (300 KB): ASan's checks as calls instead of inline shadow tests, and no global redzones,
   # as the timed and checked builds do (cmake/CellrtSpuProgram.cmake). UBSan stays.
-  target_compile_options(render_spu PRIVATE --param=asan-instrumentation-with-call-threshold=0 --param=asan-globals=0)
+  # And no use-after-scope poisoning (stack redzones stay): with the ray packets on, their
+  # functions' many small stack arrays took the image from 203,840 to 256,960 bytes.
+  target_compile_options(render_spu PRIVATE --param=asan-instrumentation-with-call-threshold=0 --param=asan-globals=0
+                         -fno-sanitize-address-use-after-scope)
 endif()
 # Whatever links the tracer runs the render program: build it alongside.
 add_dependencies(cellrt_tracer render_spu)

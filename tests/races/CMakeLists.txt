@@ -16,6 +16,6 @@ add_executable(cellrt_race_tests ${CMAKE_SOURCE_DIR}/tests/test_main.cpp
                ${CMAKE_SOURCE_DIR}/tests/cli/cli_runner.cpp)
 target_include_directories(cellrt_race_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(cellrt_race_tests PRIVATE CELLRT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(cellrt_race_tests PRIVATE cellrt_tracer cellrt_host GTest::gtest GTest::gmock)
+target_link_libraries(cellrt_race_tests PRIVATE cellrt_tracer cellrt_host GTest::gtest GTest::gmock ${CMAKE_DL_LIBS})
 add_dependencies(cellrt_race_tests race_kinds_spu saxpy_races_spu render_spu_no_output_wait render_spu cellrt)
 gtest_discover_tests(cellrt_race_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

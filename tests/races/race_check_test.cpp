@@ -1,11 +1,14 @@
 // The misuse suite, one case per DMA race kind (tests/races/race_kinds_spu.cpp): with the
 // checker on, the exact report (SPE, kind, both parties' command or access, tag, LS range, EA
 // range, source lines); with it off, what the program silently gets on the simulator instead.
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "host/machine.h"
+#include "host/spe_program_instance.h"
 #include "spe_runtime/backend/error.h"
 #include "tests/races/race_test_support.h"
 
@@ -237,6 +240,62 @@ TEST(DmaRaces, RewritingADmaListInFlightIsReported) {
   EXPECT_NE(race.message().find("changes the DMA list of mfc_getl tag 13"), std::string::npos) << race.message();
 }
 
+// The LS access check pass tests the stores to words 15 and 16 of `a` (one basic block, one
+// base, no call between) with one inline test of their union: the report is still the racing
+// store's own, the second one's, with its bytes and its line, once.
+TEST(DmaRaces, AMergedTestReportsTheSecondAccessWithItsOwnBytes) {
+  const CaseRun r = run_case(9, RaceCheck::kReport);
+  ASSERT_EQ(r.races.size(), 1u);
+  const DmaRace& race = r.races[0];
+  EXPECT_EQ(race.kind, DmaRaceKind::kPutSourceChanged);
+  EXPECT_EQ(race.count, 1u);
+  EXPECT_EQ(race.dma.what, "mfc_put");
+  EXPECT_EQ(race.dma.tag, 14u);
+  EXPECT_EQ(race.dma.ls_begin, r.lsa + 64);
+  EXPECT_EQ(race.dma.ls_end, r.lsa + 128);
+  expect_site(race.dma.site, "put-merged");
+  EXPECT_EQ(race.other.what, "store");
+  EXPECT_EQ(race.other.ls_begin, r.lsa + 64);
+  EXPECT_EQ(race.other.ls_end, r.lsa + 68);
+  expect_site(race.other.site, "merged-second");
+}
+
+// A call between two such stores keeps their tests apart: a put it issues is in flight for the
+// second store (a test merged into the first one's, before the call, would miss the race)...
+TEST(DmaRaces, APutIssuedByACallBetweenTwoStoresIsSeenByTheSecond) {
+  const CaseRun r = run_case(10, RaceCheck::kReport);
+  ASSERT_EQ(r.races.size(), 1u);
+  const DmaRace& race = r.races[0];
+  EXPECT_EQ(race.kind, DmaRaceKind::kPutSourceChanged);
+  EXPECT_EQ(race.dma.tag, 15u);
+  expect_site(race.dma.site, "put-by-call", "put_upper_half");
+  EXPECT_EQ(race.other.ls_begin, r.lsa + 64);
+  EXPECT_EQ(race.other.ls_end, r.lsa + 68);
+  expect_site(race.other.site, "after-call");
+}
+
+// ... and a put it waits for is no longer in flight for the second store (a merged test before
+// the call would report a race that is not there).
+TEST(DmaRaces, APutRetiredByACallBetweenTwoStoresIsNoRaceForTheSecond) {
+  const CaseRun r = run_case(24, RaceCheck::kReport);
+  EXPECT_TRUE(r.races.empty()) << (r.races.empty() ? "" : r.races[0].message());
+}
+
+// The pass did merge tests in this program (the cases above exercise the merged path, not a
+// test per access).
+TEST(DmaRaces, TheCheckedBuildMergesTestsOfAccessesOffOneBase) {
+  const std::string path = host::checked_module_path(host::SpeProgram::find("race_kinds_spu").path);
+  void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  ASSERT_NE(module, nullptr) << dlerror();
+  const auto* merged = static_cast<const uint32_t*>(dlsym(module, "cellrt_race_merged_tests"));
+  const auto* tests = static_cast<const uint32_t*>(dlsym(module, "cellrt_race_tests"));
+  ASSERT_NE(merged, nullptr);
+  ASSERT_NE(tests, nullptr);
+  EXPECT_GT(*merged, 0u);
+  EXPECT_LT(*merged, *tests);
+  dlclose(module);
+}
+
 TEST(DmaRaces, OrderedVariantsAreNotRaces) {
   struct Expect {
     uint64_t which;
@@ -272,7 +331,7 @@ TEST(DmaRaces, TheThreadsBackendGivesTheSimulatorsReports) {
   // The checker goes by issues and tag waits, not by when a backend moves the data: on threads,
   // where every DMA is complete when issued and none of these races changes a result, the
   // reports are the same, word for word.
-  for (uint64_t which : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u, 20u, 21u, 22u, 23u}) {
+  for (uint64_t which : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u, 9u, 10u, 20u, 21u, 22u, 23u, 24u}) {
     const CaseRun sim = run_case(which, RaceCheck::kReport);
     const CaseRun threads = run_case(which, RaceCheck::kReport, host::Backend::kThreads);
     ASSERT_EQ(threads.races.size(), sim.races.size()) << "case " << which;

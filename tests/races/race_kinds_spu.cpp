@@ -22,11 +22,17 @@ enum RaceCase : uint64_t {
   kPutPutMemoryOverlap = 6,
   kGetAfterPutOfTheSameEa = 7,
   kListChangedInFlight = 8,
+  // The LS access check pass's merged tests (one inline test for several accesses of a block
+  // off one base): the race is the second access's, and a call between two accesses keeps
+  // their tests apart (what it issues or waits for is seen by the second).
+  kMergedSecondStoreRaces = 9,
+  kPutIssuedByACallBetween = 10,
   // Not races: the same patterns, ordered.
   kReadAfterWait = 20,
   kFencedGetAfterPut = 21,
   kBarrierBetween = 22,
   kWaitBetween = 23,
+  kWaitByACallBetween = 24,
 };
 
 constexpr uint32_t kIn = 0;      // offset of the get data in the test's block
@@ -36,6 +42,12 @@ void wait_tags(uint32_t mask) {
   mfc_write_tag_mask(mask);
   mfc_read_tag_status_all();
 }
+
+// Out of line on purpose: calls that issue or retire a DMA between two stores of one block.
+__attribute__((noinline)) void put_upper_half(uint32_t* a, uint64_t ea) {
+  mfc_put(a + 16, ea, 64, 15, 0, 0);  // @put-by-call
+}
+__attribute__((noinline)) void wait_tag_15() { wait_tags(1u << 15); }
 
 int race_main(uint64_t, uint64_t argp, uint64_t envp) {
   auto* a = static_cast<uint32_t*>(cellrt::spu::ls_alloc(256, 128));
@@ -97,6 +109,20 @@ int race_main(uint64_t, uint64_t argp, uint64_t envp) {
       wait_tags(1u << 13);
       break;
     }
+    case kMergedSecondStoreRaces:
+      // Words 15 and 16 of `a`: one test of bytes [60, 68) before the first store; only the
+      // second (word 16, the put's first) overlaps the put in flight.
+      mfc_put(a + 16, argp + kOut, 64, 14, 0, 0);  // @put-merged
+      a[15] = static_cast<uint32_t>(envp);
+      a[16] = static_cast<uint32_t>(argp);  // @merged-second
+      wait_tags(1u << 14);
+      break;
+    case kPutIssuedByACallBetween:
+      a[15] = static_cast<uint32_t>(envp);
+      put_upper_half(a, argp + kOut);
+      a[16] = static_cast<uint32_t>(argp);  // @after-call
+      wait_tags(1u << 15);
+      break;
     case kReadAfterWait:
       mfc_get(a, argp + kIn, 128, 3, 0, 0);
       wait_tags(1u << 3);
@@ -125,6 +151,12 @@ int race_main(uint64_t, uint64_t argp, uint64_t envp) {
       mfc_get(a, argp + kOut, 128, 12, 0, 0);
       wait_tags(1u << 12);
       seen = a[0];
+      break;
+    case kWaitByACallBetween:
+      mfc_put(a + 16, argp + kOut, 64, 15, 0, 0);
+      a[15] = static_cast<uint32_t>(envp);
+      wait_tag_15();
+      a[16] = static_cast<uint32_t>(argp);
       break;
     default:
       cellrt::spu::abort_program("race_kinds_spu: unknown case");

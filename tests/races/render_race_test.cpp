@@ -30,9 +30,10 @@ TEST(RenderRaces, SkippingTheOutputBufferWaitIsReportedWithTheBuffersTagAndLsRan
   const tracer::RenderResult r =
       tracer::render_on_machine(tracer::builtin_scene("box"), small_render(RaceCheck::kReport, "render_spu_no_output_wait"));
   ASSERT_EQ(r.stats.spes.size(), 6u);  // the PS3's six; the render used the first two
-  // The put of the output buffer and the store of a traced pixel into it.
+  // The put of the output buffer and the store of a traced pixel into it (the ray packets'
+  // store: with kPrimaryRayPackets every pixel of these pieces goes through trace_block).
   const uint32_t put_line = source_line("tracer/spu/render_spu.cpp", "mfc_put(g_out[buffer], ea, bytes,");
-  const uint32_t store_line = source_line("tracer/spu/render_spu.cpp", "*out = FramePixel{");
+  const uint32_t store_line = source_line("tracer/spu/render_spu.cpp", "pixels[index] = FramePixel{");
   for (int k = 0; k < 2; ++k) {
     const host::SpeRunStats& spe = r.stats.spes[k];
     // One distinct race (its two sites), first seen on buffer 0 (tag 2), counted for both.
@@ -41,7 +42,9 @@ TEST(RenderRaces, SkippingTheOutputBufferWaitIsReportedWithTheBuffersTagAndLsRan
     // buffers: 3 puts per buffer, the last two of which refill a buffer too early. Nothing
     // waits on the buffer's tag until the end, so the second refill overwrites the sources of
     // two puts in flight: each of its stores is two occurrences. A pixel is four 4-byte
-    // stores (FramePixel{r, g, b, 1}): (1 + 2) x 40 pixels x 4 stores = 480 per buffer.
+    // stores (FramePixel{r, g, b, 1}): (1 + 2) x 40 pixels x 4 stores = 480 per buffer. (The
+    // checked build tests a pixel's four stores at once, but reports each one: the count and
+    // the store's 4-byte range are the accesses', not the test's.)
     {
       const DmaRace& race = spe.dma_races[0];
       EXPECT_EQ(race.kind, DmaRaceKind::kPutSourceChanged) << race.message();

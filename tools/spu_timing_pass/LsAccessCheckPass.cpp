@@ -38,6 +38,10 @@ constexpr const char* kHookContextName = "cellrt_race_hook_context";
 constexpr const char* kCallSiteName = "cellrt_race_call_site";
 constexpr const char* kSitesName = "cellrt_race_sites";
 constexpr const char* kSiteCountName = "cellrt_race_site_count";
+// Not read by the runtime: how many inline tests the module has and how many of them cover
+// several accesses (tests/races/race_check_test.cpp reads them; `nm -D` shows them too).
+constexpr const char* kTestCountName = "cellrt_race_tests";
+constexpr const char* kMergedTestCountName = "cellrt_race_merged_tests";
 
 struct Site {
   uint32_t line = 0;
@@ -453,6 +457,9 @@ PreservedAnalyses LsAccessCheckPass::run(Module& module, ModuleAnalysisManager&)
   auto* table_type = ArrayType::get(site_type, entries.size());
   defineAbiGlobal(module, kSitesName, table_type, true, ConstantArray::get(table_type, entries));
   defineAbiGlobal(module, kSiteCountName, i32, true, ConstantInt::get(i32, static_cast<uint32_t>(entries.size())));
+  const auto merged_tests = std::count_if(groups.begin(), groups.end(), [](const CheckGroup& g) { return g.members.size() > 1; });
+  defineAbiGlobal(module, kTestCountName, i32, true, ConstantInt::get(i32, static_cast<uint32_t>(groups.size())));
+  defineAbiGlobal(module, kMergedTestCountName, i32, true, ConstantInt::get(i32, static_cast<uint32_t>(merged_tests)));
   return PreservedAnalyses::none();
 }
 

@@ -42,12 +42,13 @@ constexpr uint32_t kMaxDmaBytes = 16384;   // the MFC's largest single transfer
 constexpr uint32_t kMaxSceneElements = 16; // 16 x 16 KB: the whole 256 KB LS, more than ls_alloc
                                            // can give the blob, so its list always fits
 // Primary rays in 4-wide packets and the shadow rays of their hits in 4-wide shadow packets
-// (tracer/shared/packet.h, shadow_packet.h; same image and counts as single rays, tested).
-// Off: the race-checked build (librender_spu.checked.so), whose every LS access through a
-// pointer carries an inline check and a stub, grows from 192 KB to 275 KB with them (primary
-// packets alone: about +37 KB), more than the 256 KB LS less the 32 KB stack reserve, while
-// the box scene's blob needs the 17 KB it has left today. On once that build shrinks.
-constexpr bool kPrimaryRayPackets = false;
+// (tracer/shared/packet.h, shadow_packet.h; same image and counts as single rays, tested), for
+// every piece without supersampling or an empty coverage cell. With them the race-checked build
+// (librender_spu.checked.so) is 183,040 bytes of LS (docs/tracer.md): the LS access check pass
+// tests several accesses of a block off one base pointer at once and reports through one
+// out-of-line call, which made room for them (289,536 bytes with one inline test and hook call
+// per access, more than the 256 KB LS less the 32 KB stack reserve).
+constexpr bool kPrimaryRayPackets = true;
 
 constexpr uint32_t kTagArgs = 0;
 constexpr uint32_t kTagScene = 1;
@@ -249,7 +250,7 @@ void render_item(const SceneView& scene, const PixelCamera& cam, const PixelRect
     if (kPrimaryRayPackets && ss.mode == kSupersampleOff && covered) {
       // Primary rays in 4-wide packets (2x2 quads, or runs of 4 in one row): tracer/shared/packet.h.
       // (tests/races/render_race_test.cpp finds the pixel store below by its text: switching
-      // packets on means pointing it at this one.)
+      // packets off means pointing it at the per-pixel loop's `*out = ` store again.)
       trace_block(scene, cam, x0, r.y0, w, r.height, a.max_depth, a.accel, &work,
                   [pixels](uint32_t index, Vec3 c) { pixels[index] = FramePixel{c.x, c.y, c.z, 1.0f}; });
     } else {
