@@ -194,7 +194,10 @@ RenderResult render_on_machine(const Scene& scene, const RenderOptions& opt) {
   const uint32_t budget = check_scene_fits(scene, opt, &image);
 
   RenderResult result;
-  result.analysis = opt.skip_analysis ? analyse_scene(scene, opt.depth, opt.accel) : SceneAnalysis{};
+  // The render program traces primary rays in packets unless it supersamples (render_spu.cpp).
+  result.analysis = opt.skip_analysis
+                        ? analyse_scene(scene, opt.depth, opt.accel, opt.supersample.mode == kSupersampleOff)
+                        : SceneAnalysis{};
   if (!opt.skip_analysis) {
     result.analysis.requested_depth = result.analysis.depth = opt.depth;
     result.analysis.requested_accel = result.analysis.accel = opt.accel;

@@ -4,7 +4,7 @@
 
 namespace cellrt::tracer {
 
-SceneAnalysis analyse_scene(const Scene& scene, uint32_t depth, uint32_t accel) {
+SceneAnalysis analyse_scene(const Scene& scene, uint32_t depth, uint32_t accel, bool primary_ray_packets) {
   SceneAnalysis a;
   for (const Material& m : scene.materials) a.reflective = a.reflective || m.reflection > 0.0f;
   a.requested_depth = depth;
@@ -13,8 +13,11 @@ SceneAnalysis analyse_scene(const Scene& scene, uint32_t depth, uint32_t accel) 
   a.spheres = static_cast<uint32_t>(scene.spheres.size());
   a.triangles = static_cast<uint32_t>(scene.triangles.size());
   // Every tree primitive counts: the threshold was measured on spheres, and a triangle test
-  // costs more than a sphere test (docs/tracer.md, "Triangles"), which favours the tree.
-  a.accel = accel == kAccelKdTree && uint64_t(a.spheres) + a.triangles <= kBruteForceMaxSpheres ? kAccelNone : accel;
+  // costs more than a sphere test (docs/tracer.md, "Triangles"), which favours the tree. Only
+  // where the tree's primary rays would be single rays too: its packets beat brute force.
+  a.accel = accel == kAccelKdTree && !primary_ray_packets && uint64_t(a.spheres) + a.triangles <= kBruteForceMaxSpheres
+                ? kAccelNone
+                : accel;
   return a;
 }
 

@@ -3,7 +3,8 @@
 //   - no reflective material: no reflection rays, so the SPUs get a reflection limit of 0 and
 //     never enter the reflection step;
 //   - few primitives (spheres and triangles): brute force instead of the KD-tree (no tree built, no traversal), below
-//     a threshold measured on the simulator (kBruteForceMaxSpheres);
+//     a threshold measured on the simulator (kBruteForceMaxSpheres), where the primary rays are
+//     single rays anyway (supersampling); the KD-tree's ray packets beat brute force at any size;
 //   - the whole scene in LS: no software cache (decided by the render job, which knows the LS
 //     left next to the program; RenderResult::cache_ls_bytes);
 //   - image cells (16 x 16 pixels) where no primitive projects: no primary ray, no traversal
@@ -20,11 +21,15 @@
 
 namespace cellrt::tracer {
 
-// Brute force is cheaper than the KD-tree up to this many spheres. Measured on the sim
-// (bench/brute_force_threshold_bench.cpp: ps3, 1 SPE, random:n=N, depth 10, kdtree / none
-// cycles) with the KD constants of kdtree_build.h (leaves of up to 4 spheres, so N <= 4 is a
-// one-leaf tree): at 32x24 N=1 1.135, 2 1.065, 3 0.985, 4 1.024, 5 0.945, 6..8 0.91-0.94; at
-// 64x48 the same within 0.01. Brute force wins clearly only up to 2 (at 4 by 2%, at 3 it loses 2%).
+// Brute force is cheaper than the KD-tree up to this many spheres when both trace single
+// primary rays. Measured on the sim (bench/brute_force_threshold_bench.cpp: ps3, 1 SPE,
+// random:n=N, depth 10, kdtree / none cycles) with the KD constants of kdtree_build.h (leaves of
+// up to 4 spheres, so N <= 4 is a one-leaf tree), before the render program's ray packets: at
+// 32x24 N=1 1.135, 2 1.065, 3 0.985, 4 1.024, 5 0.945, 6..8 0.91-0.94; at 64x48 the same within
+// 0.01. Brute force wins clearly only up to 2 (at 4 by 2%, at 3 it loses 2%). With the packets
+// (the KD-tree only: tracer/spu/render_spu.cpp, kPrimaryRayPackets) the tree wins at every N
+// (N=1 0.871, 2 0.800, 3 0.733, 4 0.726 at 32x24), so brute force is chosen only for renders
+// whose primary rays stay single: supersampled ones.
 constexpr uint32_t kBruteForceMaxSpheres = 2;
 
 struct SceneAnalysis {
@@ -44,8 +49,10 @@ struct SceneAnalysis {
   uint64_t pixels_empty = 0;
 };
 
-// The analysis of `scene` for a render asking for `depth` reflections and `accel`.
-SceneAnalysis analyse_scene(const Scene& scene, uint32_t depth, uint32_t accel);
+// The analysis of `scene` for a render asking for `depth` reflections and `accel`, whose
+// primary rays the SPUs trace in ray packets with the KD-tree (`primary_ray_packets`: every
+// render without supersampling) or as single rays.
+SceneAnalysis analyse_scene(const Scene& scene, uint32_t depth, uint32_t accel, bool primary_ray_packets);
 
 // The summary line: "skips: ..." naming each skip taken and why, or "skips: none".
 std::string describe_skips(const SceneAnalysis& a);

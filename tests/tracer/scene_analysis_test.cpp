@@ -26,26 +26,33 @@ RenderOptions one_spe(host::Backend b, bool skip) {
 
 TEST(SceneAnalysis, DecidesFromMaterialsAndSphereCount) {
   Scene s = builtin_scene("random:n=2");
-  SceneAnalysis a = analyse_scene(s, 10, kAccelKdTree);
+  SceneAnalysis a = analyse_scene(s, 10, kAccelKdTree, false);
   EXPECT_TRUE(a.reflective);
   EXPECT_EQ(a.depth, 10u);
   EXPECT_EQ(a.accel, kAccelNone);
   EXPECT_EQ(describe_skips(a), "skips: 2 spheres <= 2: brute force instead of the KD-tree\n");
+  // With the tree's primary-ray packets the tree is cheaper at any size: no brute force.
+  a = analyse_scene(s, 10, kAccelKdTree, true);
+  EXPECT_EQ(a.accel, kAccelKdTree);
+  EXPECT_EQ(describe_skips(a), "skips: none\n");
   s = builtin_scene("random:n=3");
   for (Material& m : s.materials) m.reflection = 0.0f;
-  a = analyse_scene(s, 10, kAccelKdTree);
+  a = analyse_scene(s, 10, kAccelKdTree, false);
   EXPECT_FALSE(a.reflective);
   EXPECT_EQ(a.depth, 0u);
   EXPECT_EQ(a.accel, kAccelKdTree);
   EXPECT_EQ(describe_skips(a), "skips: no reflective material: reflection limit 10 -> 0\n");
-  EXPECT_EQ(describe_skips(analyse_scene(builtin_scene("box"), 10, kAccelKdTree)), "skips: none\n");
+  EXPECT_EQ(describe_skips(analyse_scene(builtin_scene("box"), 10, kAccelKdTree, false)), "skips: none\n");
 }
 
 TEST(SceneAnalysis, AFewSpheresRenderByBruteForceInFewerCyclesAndTheSameImage) {
   if (!sim_available()) GTEST_SKIP() << "the saving is measured in simulated cycles: sim backend not built";
   const Scene s = builtin_scene("random:n=2,lights=2");
-  const RenderResult skipped = render_on_machine(s, one_spe(host::Backend::kSim, true));
-  const RenderResult tree = render_on_machine(s, one_spe(host::Backend::kSim, false));
+  // Supersampled (2x2): single primary rays, where brute force beats the tree.
+  RenderOptions with_skip = one_spe(host::Backend::kSim, true), without = one_spe(host::Backend::kSim, false);
+  with_skip.supersample = without.supersample = SupersampleSpec{kSupersampleUniform, 2, 0.0f};
+  const RenderResult skipped = render_on_machine(s, with_skip);
+  const RenderResult tree = render_on_machine(s, without);
   EXPECT_EQ(skipped.analysis.accel, kAccelNone);
   EXPECT_EQ(skipped.kd_nodes, 0u);
   EXPECT_EQ(skipped.total.node_steps + skipped.total.leaf_visits, 0u);
@@ -55,6 +62,15 @@ TEST(SceneAnalysis, AFewSpheresRenderByBruteForceInFewerCyclesAndTheSameImage) {
   EXPECT_GT(tree.total.node_steps + tree.total.leaf_visits, 0u);
   EXPECT_EQ(skipped.image.rgb, tree.image.rgb);
   EXPECT_LT(skipped.stats.total_cycles, tree.stats.total_cycles);
+  // One ray per pixel: the tree's packets are cheaper than brute force's single rays, so the
+  // analysis keeps the tree.
+  const RenderResult packets = render_on_machine(s, one_spe(host::Backend::kSim, true));
+  RenderOptions brute = one_spe(host::Backend::kSim, false);
+  brute.accel = kAccelNone;
+  const RenderResult single = render_on_machine(s, brute);
+  EXPECT_EQ(packets.analysis.accel, kAccelKdTree);
+  EXPECT_EQ(packets.image.rgb, single.image.rgb);
+  EXPECT_LT(packets.stats.total_cycles, single.stats.total_cycles);
 }
 
 TEST(SceneAnalysis, WithoutReflectiveMaterialsTheSpusGetNoReflectionLimit) {
