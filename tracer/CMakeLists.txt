@@ -59,10 +59,15 @@ if(CELLRT_SANITIZE)
   # Under ASan+UBSan the native (g++) build of the render program outgrew the 256 KB LS
   # (300 KB): ASan's checks as calls instead of inline shadow tests, and no global redzones,
   # as the timed and checked builds do (cmake/CellrtSpuProgram.cmake). UBSan stays.
-  # And no use-after-scope poisoning (stack redzones stay): with the ray packets on, their
-  # functions' many small stack arrays took the image from 203,840 to 256,960 bytes.
+  # With the ray packets on (256,960 bytes) also no use-after-scope poisoning (stack redzones
+  # stay; the packet functions' many small stack arrays: 203,840 without it) and no UBSan null
+  # and alignment checks (one per reference bound and pointer used; 175,424 without both, 200,000
+  # without one of them), so the 48 KB brute-force blob of tests/tracer/machine_render_test.cpp
+  # still fits beside it. The same tracer/shared code keeps every UBSan check in the host test
+  # binaries (packet_test, the PPE render), and a null dereference still stops the run (ASan's
+  # SEGV report).
   target_compile_options(render_spu PRIVATE --param=asan-instrumentation-with-call-threshold=0 --param=asan-globals=0
-                         -fno-sanitize-address-use-after-scope)
+                         -fno-sanitize-address-use-after-scope -fno-sanitize=alignment,null)
 endif()
 # Whatever links the tracer runs the render program: build it alongside.
 add_dependencies(cellrt_tracer render_spu)
