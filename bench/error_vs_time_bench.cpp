@@ -34,13 +34,16 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "bench/render_bench_options.h"
 #include "bench/svg_plot.h"
 #include "spe_runtime/backend/error.h"
+#include "bench/sample_allocation_oracle.h"
 #include "tracer/builtin_scenes.h"
+#include "tracer/cli_options.h"
 #include "tracer/image_metrics.h"
 #include "tracer/reference_renderer.h"
 #include "tracer/render_job.h"
@@ -66,16 +69,21 @@ struct Result {
   bool pareto = false;
 };
 
-std::vector<Config> configs() {
+// A configuration's name in the tables: "uniform NxN" or "adaptive:D,T".
+Config named(const SupersampleSpec& spec) {
+  char name[64];
+  if (spec.mode == kSupersampleUniform)
+    std::snprintf(name, sizeof name, "uniform %ux%u", spec.level, spec.level);
+  else
+    std::snprintf(name, sizeof name, "adaptive:%u,%g", spec.level, double(spec.threshold));
+  return {name, spec};
+}
+
+std::vector<Config> default_configs() {
   std::vector<Config> v;
-  for (uint32_t n : {1u, 2u, 3u, 4u, 6u})
-    v.push_back({"uniform " + std::to_string(n) + "x" + std::to_string(n), {kSupersampleUniform, n, 0.0f}});
+  for (uint32_t n : {1u, 2u, 3u, 4u, 6u}) v.push_back(named({kSupersampleUniform, n, 0.0f}));
   for (uint32_t depth : {1u, 2u})
-    for (float t : {0.4f, 0.2f, 0.1f, 0.05f, 0.025f}) {
-      char name[64];
-      std::snprintf(name, sizeof name, "adaptive:%u,%g", depth, double(t));
-      v.push_back({name, {kSupersampleAdaptive, depth, t}});
-    }
+    for (float t : {0.4f, 0.2f, 0.1f, 0.05f, 0.025f}) v.push_back(named({kSupersampleAdaptive, depth, t}));
   return v;
 }
 
@@ -87,12 +95,14 @@ struct Args {
   // works too, but its brute-force double reference alone takes several CPU minutes here.
   std::vector<std::string> scenes{"random:n=40,lights=10", "random:n=80,lights=10"};
   std::string out = "out/error_vs_time";
+  std::vector<Config> configs = default_configs();
+  bool oracle = false;
 };
 
 [[noreturn]] void usage(const char* msg) {
   std::fprintf(stderr,
                "cellrt_error_vs_time_bench: %s\nusage: cellrt_error_vs_time_bench [--width W] [--height H] [--view VWxVH] [--depth D] "
-               "[--spes N] [--ref-samples N] [--repeat R] [--scenes S1;S2] [--out DIR]\n",
+               "[--spes N] [--ref-samples N] [--repeat R] [--scenes S1;S2] [--configs C1;C2] [--oracle on|off] [--out DIR]\n",
                msg);
   std::exit(2);
 }
@@ -122,7 +132,26 @@ Args parse(int argc, char** argv) {
     else if (o == "--ref-samples") a.ref_samples = number("--ref-samples", v, 1, 64);
     else if (o == "--repeat") a.repeat = number("--repeat", v, 1, 20);
     else if (o == "--out") a.out = v;
-    else if (o == "--scenes") {
+    else if (o == "--oracle") {
+      if (std::strcmp(v, "on") != 0 && std::strcmp(v, "off") != 0) usage("--oracle: expected on or off");
+      a.oracle = std::strcmp(v, "on") == 0;
+    } else if (o == "--configs") {
+      // --supersample's syntax (N or adaptive:DEPTH,THRESHOLD), ';'-separated.
+      a.configs.clear();
+      const std::string s = v;
+      for (size_t p = 0; p <= s.size();) {
+        const size_t q = std::min(s.find(';', p), s.size());
+        if (q > p) {
+          try {
+            a.configs.push_back(named(parse_supersample(s.substr(p, q - p))));
+          } catch (const std::exception& e) {
+            usage((std::string("--configs: ") + e.what()).c_str());
+          }
+        }
+        p = q + 1;
+      }
+      if (a.configs.empty()) usage("--configs: no configuration given");
+    } else if (o == "--scenes") {
       a.scenes.clear();
       std::string s = v;
       for (size_t p = 0; p <= s.size();) {
@@ -196,10 +225,11 @@ const Result* best_adaptive_in(const std::vector<Result>& rs, double ms) {
   return best;
 }
 
-const Result& uniform_result(const std::vector<Result>& rs, uint32_t n) {
+// Uniform n x n's result, or null when --configs left it out.
+const Result* uniform_result(const std::vector<Result>& rs, uint32_t n) {
   for (const Result& r : rs)
-    if (r.config.spec.mode == kSupersampleUniform && r.config.spec.level == n) return r;
-  throw cellrt::Error("no uniform " + std::to_string(n) + "x" + std::to_string(n) + " result");
+    if (r.config.spec.mode == kSupersampleUniform && r.config.spec.level == n) return &r;
+  return nullptr;
 }
 
 void write_plot(const Args& a, const std::string& scene, const std::vector<Result>& rs) {
@@ -232,6 +262,35 @@ void write_plot(const Args& a, const std::string& scene, const std::vector<Resul
   std::printf("plot: %s\n", path.c_str());
 }
 
+// The oracle's bound (bench/sample_allocation_oracle.h): for each uniform n x n rendered, the
+// rays per pixel a perfect per-pixel allocation of the reference's samples needs to reach its
+// RMSE (and its SSIM too), against uniform's n^2.
+void print_oracle(const cellrt::bench::SampleAllocationOracle& oracle, const std::vector<Result>& rs) {
+  std::printf("\noracle: every pixel at uniform n x n (the double reference at n = 1, 2, 3, 4, 6, 8; n^2 rays), n chosen "
+              "per pixel knowing its error, fewest rays first\n");
+  std::printf("%-10s %9s %7s\n", "oracle", "RMSE", "SSIM");
+  for (uint32_t n : cellrt::bench::SampleAllocationOracle::kSides) {
+    const ErrorMetrics e = measure_error(oracle.uniform(n), oracle.reference());
+    std::printf("%-10s %9.5f %7.4f   (every pixel %ux%u)\n", (std::to_string(n) + "x" + std::to_string(n)).c_str(), e.rmse,
+                e.ssim, n, n);
+  }
+  std::printf("%-12s %9s %7s   %-34s   %-34s\n", "to reach", "RMSE", "SSIM", "oracle rays/px (ratio) for RMSE",
+              "for RMSE and SSIM (>1 ray, >4 rays)");
+  for (uint32_t n : {2u, 3u, 4u, 6u}) {
+    const Result* u = uniform_result(rs, n);
+    if (u == nullptr) continue;
+    const cellrt::bench::OracleResult by_rmse = oracle.allocate(u->error.rmse, 0.0);
+    const cellrt::bench::OracleResult both = oracle.allocate(u->error.rmse, u->error.ssim);
+    const double rays = double(n * n);
+    char a_part[64], b_part[96];
+    std::snprintf(a_part, sizeof a_part, "%6.2f (%.3f)%s", by_rmse.rays_per_pixel, by_rmse.rays_per_pixel / rays,
+                  by_rmse.reached ? "" : " not reached");
+    std::snprintf(b_part, sizeof b_part, "%6.2f (%.3f; %.0f%%, %.0f%%)%s", both.rays_per_pixel, both.rays_per_pixel / rays,
+                  100 * both.share_above_1, 100 * both.share_above_4, both.reached ? "" : " not reached");
+    std::printf("%-12s %9.5f %7.4f   %-34s   %s\n", u->config.name.c_str() + 8, u->error.rmse, u->error.ssim, a_part, b_part);
+  }
+}
+
 // `s` seen through the centre width x height window of its view_width x view_height image:
 // a view-plane camera whose plane is that window's rectangle (same eye, same direction
 // through the centre, same pixel steps).
@@ -255,8 +314,12 @@ bool run_scene(const Args& a, const std::string& spec) {
               a.ref_samples);
   std::fflush(stdout);
   const Image reference = render_reference(scene, a.width, a.height, a.depth, a.ref_samples);
+  std::unique_ptr<cellrt::bench::SampleAllocationOracle> oracle;
+  if (a.oracle)
+    oracle = std::make_unique<cellrt::bench::SampleAllocationOracle>(
+        reference, [&](uint32_t n) { return render_reference(scene, a.width, a.height, a.depth, n); });
   std::vector<Result> rs;
-  for (const Config& c : configs()) rs.push_back(measure(a, scene, c, reference));
+  for (const Config& c : a.configs) rs.push_back(measure(a, scene, c, reference));
   for (Result& r : rs) {
     r.pareto = true;
     for (const Result& o : rs)
@@ -274,7 +337,8 @@ bool run_scene(const Args& a, const std::string& spec) {
   std::printf("%-12s %10s %9s   %-20s %10s %9s %11s\n", "uniform", "sim ms", "RMSE", "adaptive", "sim ms", "RMSE",
               "RMSE ratio");
   for (uint32_t n : {1u, 2u, 3u, 4u, 6u}) {
-    const Result& u = uniform_result(rs, n);
+    if (uniform_result(rs, n) == nullptr) continue;
+    const Result& u = *uniform_result(rs, n);
     const Result* b = best_adaptive_in(rs, u.sim_ms);
     if (b == nullptr)
       std::printf("%-12s %10.3f %9.5f   %-20s\n", u.config.name.c_str() + 8, u.sim_ms, u.error.rmse, "(none that fast)");
@@ -289,7 +353,8 @@ bool run_scene(const Args& a, const std::string& spec) {
               "adaptive (sim)", "sim ms", "ratio", "adaptive (threads)", "threads ms", "ratio");
   double sim_ratio4 = std::numeric_limits<double>::infinity(), thr_ratio4 = sim_ratio4;
   for (uint32_t n : {2u, 3u, 4u, 6u}) {
-    const Result& u = uniform_result(rs, n);
+    if (uniform_result(rs, n) == nullptr) continue;
+    const Result& u = *uniform_result(rs, n);
     const Result* s = fastest_adaptive_within(rs, u, true);
     const Result* t = fastest_adaptive_within(rs, u, false);
     char sim_part[96] = "(none reaches it)", thr_part[96] = "(none reaches it)";
@@ -308,6 +373,7 @@ bool run_scene(const Args& a, const std::string& spec) {
   std::printf("\ntarget: adaptive reaches uniform 4x4's RMSE in <= 1/3 of its time: simulated ratio %.3f %s "
               "(threads wall-time ratio %.3f)\n",
               sim_ratio4, pass ? "PASS" : "FAIL", thr_ratio4);
+  if (oracle) print_oracle(*oracle, rs);
   write_plot(a, spec, rs);
   std::fflush(stdout);
   return pass;
