@@ -8,11 +8,12 @@
 //   adaptive  Whitted's (1980) corner/centre subdivision, the thesis's proposal: trace the
 //             pixel's four corners and its centre; if the five colours differ in contrast by
 //             more than the threshold (Mitchell 1987: (max - min) / (max + min) in any channel)
-//             and levels remain, split the square into four, trace the four edge midpoints and
-//             the four new centres, and refine each quarter the same way. A square that is not
-//             split is worth 1/8 of each corner plus 1/2 of its centre: the areas of their cells
-//             in the corner/centre (quincunx) lattice, where each corner is shared by four
-//             squares. A split square is the mean of its quarters.
+//             and levels remain, split the square into four and trace the four edge midpoints;
+//             a quarter whose four corners then differ by that contrast gets its centre traced
+//             and is refined the same way, one whose corners agree is their mean (no ray). A
+//             square that is not split is worth 1/8 of each corner plus 1/2 of its centre: the
+//             areas of their cells in the corner/centre (quincunx) lattice, where each corner is
+//             shared by four squares. A split square is the mean of its quarters.
 //             Samples on pixel boundaries (the corners, and the edge midpoints of split
 //             squares) are shared with the neighbouring pixels through a SampleCache (each is
 //             traced once while it stays in the cache): a smooth area costs about two rays per
@@ -174,20 +175,26 @@ struct AdaptivePixel {
     if (levels == 0 || !contrast_exceeds(c00, c10, c01, c11, m, threshold))
       return (c00 + c10 + c01 + c11) * 0.125f + m * 0.5f;
     const uint32_t h = side >> 1;
-    const uint32_t q = side >> 2;
     const Vec3 top = at(X0 + h, Y0);
     const Vec3 left = at(X0, Y0 + h);
     const Vec3 right = at(X0 + side, Y0 + h);
     const Vec3 bottom = at(X0 + h, Y0 + side);
-    const Vec3 m00 = traced(X0 + q, Y0 + q);
-    const Vec3 m10 = traced(X0 + h + q, Y0 + q);
-    const Vec3 m01 = traced(X0 + q, Y0 + h + q);
-    const Vec3 m11 = traced(X0 + h + q, Y0 + h + q);
     const uint32_t next = levels - 1;
-    const Vec3 sum = refine(X0, Y0, h, c00, top, left, m, m00, next) + refine(X0 + h, Y0, h, top, c10, m, right, m10, next) +
-                     refine(X0, Y0 + h, h, left, m, c01, bottom, m01, next) +
-                     refine(X0 + h, Y0 + h, h, m, right, bottom, c11, m11, next);
+    const Vec3 sum = quarter(X0, Y0, h, c00, top, left, m, next) + quarter(X0 + h, Y0, h, top, c10, m, right, next) +
+                     quarter(X0, Y0 + h, h, left, m, c01, bottom, next) + quarter(X0 + h, Y0 + h, h, m, right, bottom, c11, next);
     return sum * 0.25f;
+  }
+
+  // A quarter of a split square, its four corners known (the square's corner, two edge
+  // midpoints and its centre): only a quarter whose own corners differ gets a centre sample
+  // and is refined further; one whose corners agree is their mean (the bilinear patch through
+  // them), without another ray. An edge through a square crosses two or three of its quarters,
+  // so this saves the others' centres (and their further levels).
+  Vec3 quarter(uint32_t X0, uint32_t Y0, uint32_t side, const Vec3& c00, const Vec3& c10, const Vec3& c01,
+               const Vec3& c11, uint32_t levels) {
+    if (!contrast_exceeds(c00, c10, c01, c11, c11, threshold)) return (c00 + c10 + c01 + c11) * 0.25f;
+    const uint32_t h = side >> 1;
+    return refine(X0, Y0, side, c00, c10, c01, c11, traced(X0 + h, Y0 + h), levels);
   }
 };
 
