@@ -60,11 +60,12 @@ TEST(Supersampling, UniformTracesTheNByNGridAndAveragesIt) {
 }
 
 TEST(Supersampling, AdaptiveSplitsAnEdgePixelAsWorkedByHand) {
-  // Edge at x = 0.3 in pixel (0, 0). Corners 1 0 / 1 0, centre 0: contrast 1 > 0.1, split.
-  // Quarters (level 0 left, so each is 1/8 of its corners + 1/2 of its centre):
-  //   top left: corners (0,0)=1 (.5,0)=0 (0,.5)=1 (.5,.5)=0, centre (.25,.25)=1 -> 2/8 + 1/2 = 0.75
-  //   top right, bottom right: all 0 -> 0;  bottom left: as top left -> 0.75
-  // Pixel = (0.75 + 0 + 0.75 + 0) / 4 = 0.375 (the true coverage is 0.3); 5 + 8 = 13 rays.
+  // Edge at x = 0.3 in pixel (0, 0). Corners 1 0 / 1 0, centre 0: contrast 1 > 0.1, split:
+  // the four edge midpoints. Quarters (level 0 left):
+  //   top left: corners (0,0)=1 (.5,0)=0 (0,.5)=1 (.5,.5)=0 differ: centre (.25,.25)=1 traced,
+  //     1/8 of its corners + 1/2 of its centre -> 2/8 + 1/2 = 0.75
+  //   top right, bottom right: corners all 0, no centre ray -> 0;  bottom left: as top left -> 0.75
+  // Pixel = (0.75 + 0 + 0.75 + 0) / 4 = 0.375 (the true coverage is 0.3); 5 + 4 + 2 = 11 rays.
   SampleCache cache;
   clear_sample_cache(&cache);
   Recorder r;
@@ -72,11 +73,11 @@ TEST(Supersampling, AdaptiveSplitsAnEdgePixelAsWorkedByHand) {
   const Vec3 c = supersample_pixel(adaptive(1, 0.1f), &cache, 0, 0, r);
   EXPECT_EQ(c.x, 0.375f);
   EXPECT_EQ(c.z, 0.375f);
-  ASSERT_EQ(r.samples.size(), 13u);
+  ASSERT_EQ(r.samples.size(), 11u);
   const std::vector<std::pair<float, float>> expected = {
       {0, 0}, {1, 0}, {0, 1}, {1, 1}, {0.5f, 0.5f},                          // corners, centre
       {0.5f, 0}, {0, 0.5f}, {1, 0.5f}, {0.5f, 1},                            // edge midpoints
-      {0.25f, 0.25f}, {0.75f, 0.25f}, {0.25f, 0.75f}, {0.75f, 0.75f}};       // quarter centres
+      {0.25f, 0.25f}, {0.25f, 0.75f}};                                       // the left quarters' centres
   EXPECT_EQ(r.samples, expected);
 }
 
@@ -90,7 +91,8 @@ TEST(Supersampling, AdaptiveWithoutContrastOrLevelsDoesNotSplit) {
     EXPECT_EQ(r.samples.size(), 5u);
     EXPECT_EQ(c.x, 0.25f);  // two white corners of 1/8 each, black centre
   }
-  // Contrast (0.55 - 0.5) / (0.55 + 0.5) = 0.048: under 0.05, no split; over 0.04, split.
+  // Contrast (0.55 - 0.5) / (0.55 + 0.5) = 0.048: under 0.05, no split; over 0.04, split (the
+  // two left quarters, whose corners differ, get centre rays: 5 + 4 + 2).
   auto two_tone = [](std::vector<int>* n) {
     return [n](float fx, float) {
       n->push_back(0);
@@ -98,7 +100,7 @@ TEST(Supersampling, AdaptiveWithoutContrastOrLevelsDoesNotSplit) {
       return Vec3{v, 0.5f, 0.5f};
     };
   };
-  for (const auto& [threshold, rays] : {std::pair<float, size_t>{0.05f, 5u}, std::pair<float, size_t>{0.04f, 13u}}) {
+  for (const auto& [threshold, rays] : {std::pair<float, size_t>{0.05f, 5u}, std::pair<float, size_t>{0.04f, 11u}}) {
     SampleCache cache;
     clear_sample_cache(&cache);
     std::vector<int> n;
@@ -127,10 +129,13 @@ TEST(Supersampling, AdaptiveSharesCornersWithTheNeighbours) {
 }
 
 TEST(Supersampling, AdaptiveSharesEdgeMidpointsWithTheNeighbours) {
-  // White below the diagonal fx + fy = 1.5: pixels (0, 0), (1, 0) and (0, 1) all split once.
-  // (0, 0): 4 corners + centre + 4 edge midpoints + 4 quarter centres = 13.
-  // (1, 0): corners (1, 0), (1, 1) and its left midpoint (1, 0.5) are (0, 0)'s: 2 + 1 + 3 + 4.
-  // (0, 1): corners (0, 1), (1, 1) and its top midpoint (0.5, 1) are (0, 0)'s: 2 + 1 + 3 + 4.
+  // White where fx + fy < 1.5: pixels (0, 0), (1, 0) and (0, 1) all split once.
+  // (0, 0): 4 corners + centre + 4 edge midpoints + the centres of the 3 quarters the
+  //   diagonal crosses (the top left one's corners are all white) = 12.
+  // (1, 0): corners (1, 0), (1, 1) and its left midpoint (1, 0.5) are (0, 0)'s: 2 new corners
+  //   + centre + 3 midpoints + 1 quarter centre (only the top left quarter's corner (1, 0) is
+  //   white) = 7.
+  // (0, 1): the mirror image of (1, 0) about the diagonal: 7.
   std::vector<std::pair<float, float>> traced;
   auto diagonal = [&traced](float fx, float fy) {
     traced.emplace_back(fx, fy);
@@ -142,7 +147,7 @@ TEST(Supersampling, AdaptiveSharesEdgeMidpointsWithTheNeighbours) {
   const SupersampleSpec s = adaptive(1, 0.1f);
   Vec3 shared[3];
   const uint32_t px[3][2] = {{0, 0}, {1, 0}, {0, 1}};
-  const size_t rays[3] = {13, 10, 10};
+  const size_t rays[3] = {12, 7, 7};
   for (int k = 0; k < 3; ++k) {
     traced.clear();
     shared[k] = supersample_pixel(s, &cache, px[k][0], px[k][1], diagonal);

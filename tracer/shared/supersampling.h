@@ -180,9 +180,13 @@ struct AdaptivePixel {
     const Vec3 right = at(X0 + side, Y0 + h);
     const Vec3 bottom = at(X0 + h, Y0 + side);
     const uint32_t next = levels - 1;
-    const Vec3 sum = quarter(X0, Y0, h, c00, top, left, m, next) + quarter(X0 + h, Y0, h, top, c10, m, right, next) +
-                     quarter(X0, Y0 + h, h, left, m, c01, bottom, next) + quarter(X0 + h, Y0 + h, h, m, right, bottom, c11, next);
-    return sum * 0.25f;
+    // One statement each: the order of the rays (and of the cache's fills) is the reading
+    // order on every compiler, not an unspecified order of the operands of +.
+    const Vec3 q00 = quarter(X0, Y0, h, c00, top, left, m, next);
+    const Vec3 q10 = quarter(X0 + h, Y0, h, top, c10, m, right, next);
+    const Vec3 q01 = quarter(X0, Y0 + h, h, left, m, c01, bottom, next);
+    const Vec3 q11 = quarter(X0 + h, Y0 + h, h, m, right, bottom, c11, next);
+    return (q00 + q10 + q01 + q11) * 0.25f;
   }
 
   // A quarter of a split square, its four corners known (the square's corner, two edge
