@@ -2,7 +2,14 @@
 // the thesis's scenes: uniform n x n against adaptive corner/centre subdivision.
 //
 //   build/release/bin/cellrt_error_vs_time_bench [--width W] [--height H] [--view VWxVH]
-//       [--depth D] [--spes N] [--ref-samples N] [--repeat R] [--scenes S1;S2] [--out DIR]
+//       [--depth D] [--spes N] [--ref-samples N] [--repeat R] [--scenes S1;S2]
+//       [--configs C1;C2] [--oracle on|off] [--out DIR]
+//
+// --configs: the configurations to render, in --supersample's syntax ("4;adaptive:2,0.005";
+// default: uniform 1, 2, 3, 4, 6 and adaptive depth 1 and 2 over a range of thresholds); a
+// table row whose uniform n x n was left out is skipped. --oracle on: also the bound of
+// bench/sample_allocation_oracle.h (the rays a perfect per-pixel choice of n x n needs to
+// reach each uniform's quality), from double renders at n = 1, 2, 3, 4, 6, 8.
 //
 // The image is the centre W x H window of the scene's VW x VH view (default: the centre
 // 200 x 150 of 800 x 600, the thesis's image size): the thesis's pixel size, so that edges
@@ -82,8 +89,11 @@ Config named(const SupersampleSpec& spec) {
 std::vector<Config> default_configs() {
   std::vector<Config> v;
   for (uint32_t n : {1u, 2u, 3u, 4u, 6u}) v.push_back(named({kSupersampleUniform, n, 0.0f}));
-  for (uint32_t depth : {1u, 2u})
-    for (float t : {0.4f, 0.2f, 0.1f, 0.05f, 0.025f}) v.push_back(named({kSupersampleAdaptive, depth, t}));
+  // Thresholds: the centre's distance from its corners' mean in linear RGB
+  // (tracer/shared/supersampling.h); uniform 4x4's quality lies near 0.005 at depth 2.
+  for (float t : {0.04f, 0.02f, 0.01f, 0.005f}) v.push_back(named({kSupersampleAdaptive, 1, t}));
+  for (float t : {0.04f, 0.02f, 0.01f, 0.0075f, 0.006f, 0.005f, 0.004f, 0.003f, 0.002f})
+    v.push_back(named({kSupersampleAdaptive, 2, t}));
   return v;
 }
 

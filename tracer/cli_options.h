@@ -53,7 +53,7 @@ RaceCheck parse_check(const std::string& text);
 CellConfig parse_preset(const std::string& text);
 PngEncoding parse_png_encoding(const std::string& text);  // "srgb" | "linear"
 // --supersample: "N" (uniform N x N, 1..16) | "adaptive" | "adaptive:DEPTH,THRESHOLD"
-// (corner/centre subdivision, DEPTH 0..4 levels, contrast THRESHOLD in [0, 1]; defaults
+// (corner/centre subdivision, DEPTH 0..4 levels, THRESHOLD in [0, 1]; defaults
 // kAdaptiveDefaultDepth, kAdaptiveDefaultThreshold). tracer/shared/supersampling.h.
 SupersampleSpec parse_supersample(const std::string& text);
 

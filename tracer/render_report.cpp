@@ -89,7 +89,7 @@ std::string render_summary(const RenderResult& r, const RenderOptions& opt, doub
       std::snprintf(line, sizeof line, "supersampling: uniform %ux%u, %.2f primary rays per pixel\n", ss.level, ss.level,
                     double(t.primary_rays) / double(t.pixels));
     else
-      std::snprintf(line, sizeof line, "supersampling: adaptive, %u levels, contrast threshold %g, %.2f primary rays per pixel\n",
+      std::snprintf(line, sizeof line, "supersampling: adaptive, %u levels, threshold %g, %.2f primary rays per pixel\n",
                     ss.level, double(ss.threshold), double(t.primary_rays) / double(t.pixels));
     out += line;
   }

@@ -89,7 +89,7 @@ TEST(SupersampleRender, TheSummaryGivesTheModeAndPrimaryRaysPerPixel) {
   // no row shares corners with another): 8 rows x (17 x 2 corners + 16 centres) = 400 rays.
   const RenderOptions a = options(host::Backend::kThreads, {kSupersampleAdaptive, 0, 0.25f}, 16, 8, 1);
   const std::string sa = render_summary(render_on_machine(scene, a), a, 1.0);
-  EXPECT_NE(sa.find("supersampling: adaptive, 0 levels, contrast threshold 0.25, 3.12 primary rays per pixel\n"),
+  EXPECT_NE(sa.find("supersampling: adaptive, 0 levels, threshold 0.25, 3.12 primary rays per pixel\n"),
             std::string::npos)
       << sa;
   EXPECT_NE(sa.find("rays: 400 primary,"), std::string::npos) << sa;

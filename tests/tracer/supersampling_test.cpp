@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -60,9 +61,10 @@ TEST(Supersampling, UniformTracesTheNByNGridAndAveragesIt) {
 }
 
 TEST(Supersampling, AdaptiveSplitsAnEdgePixelAsWorkedByHand) {
-  // Edge at x = 0.3 in pixel (0, 0). Corners 1 0 / 1 0, centre 0: contrast 1 > 0.1, split:
-  // the four edge midpoints. Quarters (level 0 left):
-  //   top left: corners (0,0)=1 (.5,0)=0 (0,.5)=1 (.5,.5)=0 differ: centre (.25,.25)=1 traced,
+  // Edge at x = 0.3 in pixel (0, 0). Corners 1 0 / 1 0, centre 0: the centre is 0.5 from the
+  // corners' mean, more than 0.1: split, the four edge midpoints. Quarters (level 0 left):
+  //   top left: corners (0,0)=1 (.5,0)=0 (0,.5)=1 (.5,.5)=0 span 1, more than 2 x 0.2 (the
+  //     threshold doubled at level 1): centre (.25,.25)=1 traced,
   //     1/8 of its corners + 1/2 of its centre -> 2/8 + 1/2 = 0.75
   //   top right, bottom right: corners all 0, no centre ray -> 0;  bottom left: as top left -> 0.75
   // Pixel = (0.75 + 0 + 0.75 + 0) / 4 = 0.375 (the true coverage is 0.3); 5 + 4 + 2 = 11 rays.
@@ -91,8 +93,10 @@ TEST(Supersampling, AdaptiveWithoutContrastOrLevelsDoesNotSplit) {
     EXPECT_EQ(r.samples.size(), 5u);
     EXPECT_EQ(c.x, 0.25f);  // two white corners of 1/8 each, black centre
   }
-  // Contrast (0.55 - 0.5) / (0.55 + 0.5) = 0.048: under 0.05, no split; over 0.04, split (the
-  // two left quarters, whose corners differ, get centre rays: 5 + 4 + 2).
+  // Corners 0.55 0.5 / 0.55 0.5, centre 0.5: 0.025 from the corners' mean. Threshold 0.03: no
+  // split (5 rays). 0.02: split (+ 4 midpoints), but the left quarters' corners span 0.05, not
+  // more than 2 x 0.04 (twice the threshold doubled at level 1): no centres. 0.01: they get
+  // centres (5 + 4 + 2). A linear ramp never splits (the colour test has nothing to correct).
   auto two_tone = [](std::vector<int>* n) {
     return [n](float fx, float) {
       n->push_back(0);
@@ -100,7 +104,8 @@ TEST(Supersampling, AdaptiveWithoutContrastOrLevelsDoesNotSplit) {
       return Vec3{v, 0.5f, 0.5f};
     };
   };
-  for (const auto& [threshold, rays] : {std::pair<float, size_t>{0.05f, 5u}, std::pair<float, size_t>{0.04f, 11u}}) {
+  for (const auto& [threshold, rays] :
+       {std::pair<float, size_t>{0.03f, 5u}, std::pair<float, size_t>{0.02f, 9u}, std::pair<float, size_t>{0.01f, 11u}}) {
     SampleCache cache;
     clear_sample_cache(&cache);
     std::vector<int> n;
@@ -168,16 +173,42 @@ TEST(Supersampling, AdaptiveSharesEdgeMidpointsWithTheNeighbours) {
   std::vector<std::pair<float, float>> left_edge;
   auto ramp = [&left_edge](float fx, float fy) {
     if (fx == 11.0f) left_edge.emplace_back(fx, fy);
-    // A vertical ramp over row 5: every square of side 1/4 or more has contrast above 0.1
-    // (the weakest, y 5.75..6, (1 - 0.75) / (1 + 0.75) = 0.14), so both pixels split to depth 3.
-    const float v = fy - 5.0f;
+    // A parabola over row 5, v = (y - 5)^2: the centre of a square of side s lies s^2/4 below
+    // its corners' mean and a quarter's corners span at least s^2, so at threshold 0.001
+    // (0.004 at level 2) every square down to side 1/4 splits: both pixels reach depth 3.
+    const float v = (fy - 5.0f) * (fy - 5.0f);
     return Vec3{v, v, v};
   };
-  supersample_pixel(adaptive(3, 0.1f), &deep, 10, 5, ramp);
+  supersample_pixel(adaptive(3, 0.001f), &deep, 10, 5, ramp);
   const size_t on_edge = left_edge.size();
   EXPECT_EQ(on_edge, 2u + 7u);
-  supersample_pixel(adaptive(3, 0.1f), &deep, 11, 5, ramp);
+  supersample_pixel(adaptive(3, 0.001f), &deep, 11, 5, ramp);
   EXPECT_EQ(left_edge.size(), on_edge);
+}
+
+TEST(Supersampling, AdaptiveSplitsAcrossAnEdgeOfLittleContrastWhenTheSignaturesDiffer) {
+  // 0.7 left of x = 0.3, 0.5 right of it: corners 0.7 0.5 / 0.7 0.5, centre 0.5, 0.1 from the
+  // corners' mean. At threshold 0.2 the colours alone do not split; when the two sides' paths
+  // met different things (signatures 1 and 2) their contrast (0.7 - 0.5) / 1.2 = 0.17 exceeds
+  // kAdaptiveEdgeContrast (0.125): split, and the two left quarters, across the edge with
+  // contrast 0.17 < 0.25 (0.125 doubled at level 1), get no centres: 5 + 4.
+  // A contrast of 0.05 / 1.05 (0.55 against 0.5) stays unsplit across the edge too.
+  for (const auto& [left, signed_edge, rays] :
+       {std::tuple<float, bool, size_t>{0.7f, false, 5u}, std::tuple<float, bool, size_t>{0.7f, true, 9u},
+        std::tuple<float, bool, size_t>{0.55f, true, 5u}}) {
+    SampleCache cache;
+    clear_sample_cache(&cache);
+    size_t n = 0;
+    supersample_pixel(adaptive(2, 0.2f), &cache, 0, 0, [&, left = left, signed_edge = signed_edge](float fx, float) {
+      ++n;
+      const bool l = fx < 0.3f;
+      const float v = l ? left : 0.5f;
+      return SignedSample{Vec3{v, v, v}, signed_edge && l ? 1u : 2u};
+    });
+    EXPECT_EQ(n, rays) << left << " " << signed_edge;
+  }
+  EXPECT_EQ(kAdaptiveEdgeContrast, 0.125f);
+  EXPECT_EQ(kAdaptiveLevelScale, 2.0f);
 }
 
 TEST(Supersampling, SpecErrors) {

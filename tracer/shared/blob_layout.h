@@ -221,7 +221,7 @@ struct RenderArgs {
   // copied into LS (docs/tracer.md, "Scenes larger than the local store").
   uint32_t cache_ls_bytes;
   // Supersampling (tracer/shared/supersampling.h): kSupersampleOff / Uniform / Adaptive, the
-  // uniform side n or the adaptive subdivision levels, and the adaptive contrast threshold.
+  // uniform side n or the adaptive subdivision levels, and the adaptive threshold.
   uint32_t supersample;
   uint32_t supersample_level;
   float supersample_threshold;
