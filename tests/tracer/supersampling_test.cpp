@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -186,28 +185,27 @@ TEST(Supersampling, AdaptiveSharesEdgeMidpointsWithTheNeighbours) {
   EXPECT_EQ(left_edge.size(), on_edge);
 }
 
-TEST(Supersampling, AdaptiveSplitsAcrossAnEdgeOfLittleContrastWhenTheSignaturesDiffer) {
-  // 0.7 left of x = 0.3, 0.5 right of it: corners 0.7 0.5 / 0.7 0.5, centre 0.5, 0.1 from the
-  // corners' mean. At threshold 0.2 the colours alone do not split; when the two sides' paths
-  // met different things (signatures 1 and 2) their contrast (0.7 - 0.5) / 1.2 = 0.17 exceeds
-  // kAdaptiveEdgeContrast (0.125): split, and the two left quarters, across the edge with
-  // contrast 0.17 < 0.25 (0.125 doubled at level 1), get no centres: 5 + 4.
-  // A contrast of 0.05 / 1.05 (0.55 against 0.5) stays unsplit across the edge too.
-  for (const auto& [left, signed_edge, rays] :
-       {std::tuple<float, bool, size_t>{0.7f, false, 5u}, std::tuple<float, bool, size_t>{0.7f, true, 9u},
-        std::tuple<float, bool, size_t>{0.55f, true, 5u}}) {
+TEST(Supersampling, AdaptiveLimitDoublesPerLevel) {
+  // A parabola across pixel (0, 0), v = 4 (x - 1/2)^2: corners 1, centre 0, 1 from the
+  // corners' mean: split at threshold 0.1, + 4 midpoints (top and bottom 0, left and right 1).
+  // Each quarter's corners span 1 > 2 x 0.2 (the threshold doubled at level 1): a centre each,
+  // v = 1/4, 1/4 from its corners' mean (1/2), more than 0.2: each splits again, + 4 midpoints
+  // (a midpoint inside the pixel that two quarters share is traced by each: only samples on
+  // pixel boundaries are cached). Their quarters' corners span at most 3/4, not more than
+  // 2 x 0.4: no more centres. 5 + 4 + 4 x (1 + 4) = 29.
+  // At threshold 0.15 the quarters' centres are 1/4 from their corners' mean, under 0.3 (the
+  // threshold doubled): no second level, 5 + 4 + 4 = 13.
+  for (const auto& [threshold, rays] : {std::pair<float, size_t>{0.1f, 29u}, std::pair<float, size_t>{0.15f, 13u}}) {
     SampleCache cache;
     clear_sample_cache(&cache);
     size_t n = 0;
-    supersample_pixel(adaptive(2, 0.2f), &cache, 0, 0, [&, left = left, signed_edge = signed_edge](float fx, float) {
+    supersample_pixel(adaptive(2, threshold), &cache, 0, 0, [&n](float fx, float) {
       ++n;
-      const bool l = fx < 0.3f;
-      const float v = l ? left : 0.5f;
-      return SignedSample{Vec3{v, v, v}, signed_edge && l ? 1u : 2u};
+      const float v = 4.0f * (fx - 0.5f) * (fx - 0.5f);
+      return Vec3{v, v, v};
     });
-    EXPECT_EQ(n, rays) << left << " " << signed_edge;
+    EXPECT_EQ(n, rays) << threshold;
   }
-  EXPECT_EQ(kAdaptiveEdgeContrast, 0.125f);
   EXPECT_EQ(kAdaptiveLevelScale, 2.0f);
 }
 

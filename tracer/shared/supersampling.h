@@ -18,31 +18,25 @@
 //             traced once while it stays in the cache): a smooth area costs about two rays per
 //             pixel (a corner and a centre), and an edge pixel next to a split neighbour finds
 //             half of its edge samples already traced.
-//             The samples of a square differ when, in any channel of linear RGB,
-//               - the centre is further than THRESHOLD from the corners' mean: the part of the
-//                 colour a bilinear patch through the corners does not explain, which is the
-//                 error the unsplit estimate makes (a linear ramp, however steep, is exact
-//                 unsplit; a highlight's curve or an edge is not). A quarter, whose centre is
-//                 not traced yet, differs when its corners span more than twice THRESHOLD.
-//               - or their paths met different things (a geometric or a shadow edge,
-//                 tracer/shared/sample_signature.h) and their contrast (Mitchell 1987: (max -
-//                 min) / (max + min)) exceeds kAdaptiveEdgeContrast: an edge of little
-//                 contrast is still found where the colours alone would pass it.
-//             Both limits double at each level below the pixel: a square of a quarter of the
-//             area moves the pixel a quarter as much.
+//             The samples of a square differ when, in some channel of linear RGB, the centre
+//             is further than THRESHOLD from the corners' mean: the part of the colour a
+//             bilinear patch through the corners does not explain, which is the error the
+//             unsplit estimate makes (a linear ramp, however steep, is exact unsplit; a
+//             highlight's curve or an edge is not). A quarter, whose centre is not traced
+//             yet, differs when its corners span more than twice THRESHOLD. The limit doubles
+//             at each level below the pixel: a square of a quarter of the area moves the pixel
+//             a quarter as much.
 // Positions are in pixels on the view plane: (fx, fy) looks along
 // top_left + fx * pixel_dx + fy * pixel_dy (sample_ray). Deterministic: a sample's position and
 // hence its colour depend only on the pixel, never on the schedule, the SPE or the cache state.
 //
-// The hook takes a trace callback `Vec3 trace(float fx, float fy)` (or one that returns a
-// SignedSample, colour and signature) that counts and traces one primary ray, so the pixel loop
-// that calls it can change (ray packets) without this file.
+// The hook takes a trace callback `Vec3 trace(float fx, float fy)` that counts and traces one
+// primary ray, so the pixel loop that calls it can change (ray packets) without this file.
 // Plain float maths, no heap, no libstdc++: it runs on the SPU.
 #pragma once
 
 #include <stdint.h>
 
-#include "tracer/shared/sample_signature.h"
 #include "tracer/shared/vec3.h"
 #include "tracer/shared/whitted.h"
 
@@ -57,10 +51,7 @@ constexpr uint32_t kSupersampleMaxDepth = 4u;   // adaptive: down to 1/16 of a p
 // `--supersample adaptive` without parameters (docs/tracer.md, "Supersampling").
 constexpr uint32_t kAdaptiveDefaultDepth = 2u;
 constexpr float kAdaptiveDefaultThreshold = 0.005f;
-// The contrast above which samples across an edge (different signatures) split a pixel;
-// measured best of 1/16, 1/8 and 1/4 on the thesis's sphere scenes (docs/tracer.md).
-constexpr float kAdaptiveEdgeContrast = 0.125f;
-// How much each level below the pixel multiplies both limits by (measured against 1, 1.41
+// How much each level below the pixel multiplies the threshold by (measured against 1, 1.41
 // and 4: docs/tracer.md).
 constexpr float kAdaptiveLevelScale = 2.0f;
 
@@ -104,16 +95,16 @@ inline Ray sample_ray(const PixelCamera& cam, float fx, float fy) {
 //          splits, 64 at depth 2, 16 at depth 4: a 16x16 tile at every depth).
 //   edges  the vertical boundaries between pixels, corners excluded (those are on the lines):
 //          the left neighbour's right edge is the pixel's left edge. Two columns by parity.
-// 10.8 KiB; ls_alloc'd by the SPU program only in the adaptive mode.
+// 8.6 KiB; ls_alloc'd by the SPU program only in the adaptive mode.
 struct SampleCache {
   static constexpr uint32_t kLineSlots = 256;
   static constexpr uint32_t kEdgeSlots = 16;        // (2^(kSupersampleMaxDepth+1)) / 2
   static constexpr uint32_t kEmpty = 0xFFFFFFFFu;
   uint32_t line_tag[2][kLineSlots];                 // pixel row << 12 | lattice column >> 9
-  SignedSample line_sample[2][kLineSlots];
+  Vec3 line_colour[2][kLineSlots];
   uint32_t edge_x[2][kEdgeSlots];                   // pixel column of the boundary
   uint32_t edge_y[2][kEdgeSlots];                   // lattice row
-  SignedSample edge_sample[2][kEdgeSlots];
+  Vec3 edge_colour[2][kEdgeSlots];
 };
 
 inline void clear_sample_cache(SampleCache* c) {
@@ -128,58 +119,27 @@ namespace supersampling_detail {
 // Every sample goes through this one out-of-line call, so the callback (the whole of
 // trace_path) is inlined once here rather than at each call site below: inlined everywhere it
 // added 45 KB to the race checker's build of the SPU program, past the LS.
-// A callback may give a colour only (signature 0: the colour test alone decides) or a colour
-// and its path's signature (tracer/shared/sample_signature.h).
-inline SignedSample as_signed(const Vec3& c) { return SignedSample{c, 0u}; }
-inline SignedSample as_signed(const SignedSample& s) { return s; }
-
 template <class Trace>
-__attribute__((noinline)) SignedSample sample(Trace& trace, float fx, float fy) {
-  return as_signed(trace(fx, fy));
-}
-
-// Mitchell's contrast test without a division: (max - min) > t (max + min), per channel.
-inline bool channel_exceeds(float a, float b, float c, float d, float e, float t) {
-  const float lo = min_f(min_f(min_f(a, b), min_f(c, d)), e);
-  const float hi = max_f(max_f(max_f(a, b), max_f(c, d)), e);
-  return hi - lo > t * (hi + lo);
+__attribute__((noinline)) Vec3 sample(Trace& trace, float fx, float fy) {
+  return trace(fx, fy);
 }
 
 inline Vec3 min_v(const Vec3& a, const Vec3& b) { return Vec3{min_f(a.x, b.x), min_f(a.y, b.y), min_f(a.z, b.z)}; }
 inline Vec3 max_v(const Vec3& a, const Vec3& b) { return Vec3{max_f(a.x, b.x), max_f(a.y, b.y), max_f(a.z, b.z)}; }
 inline float max_abs(const Vec3& v) { return max_f(max_f(abs_f(v.x), abs_f(v.y)), abs_f(v.z)); }
 
-inline bool signatures_differ(const SignedSample& a, const SignedSample& b, const SignedSample& c, const SignedSample& d) {
-  return ((a.signature ^ d.signature) | (b.signature ^ d.signature) | (c.signature ^ d.signature)) != 0u;
-}
-
-// Across an edge (the signatures differ), whether the contrast exceeds `edge_contrast`.
-inline bool edge_contrast_exceeds(const SignedSample& s00, const SignedSample& s10, const SignedSample& s01,
-                                  const SignedSample& s11, const SignedSample& sm, float edge_contrast) {
-  if (!signatures_differ(s00, s10, s01, sm) && s11.signature == sm.signature) return false;
-  const Vec3 &c00 = s00.colour, &c10 = s10.colour, &c01 = s01.colour, &c11 = s11.colour, &m = sm.colour;
-  return channel_exceeds(c00.x, c10.x, c01.x, c11.x, m.x, edge_contrast) ||
-         channel_exceeds(c00.y, c10.y, c01.y, c11.y, m.y, edge_contrast) ||
-         channel_exceeds(c00.z, c10.z, c01.z, c11.z, m.z, edge_contrast);
-}
-
-// Whether a square whose corners and centre are known is split (the file's comment):
-// `threshold` and `edge_contrast` are already scaled to the square's level.
-inline bool square_differs(const SignedSample& c00, const SignedSample& c10, const SignedSample& c01,
-                           const SignedSample& c11, const SignedSample& m, float threshold, float edge_contrast) {
-  if (max_abs(m.colour - (c00.colour + c10.colour + c01.colour + c11.colour) * 0.25f) > threshold) return true;
-  return edge_contrast_exceeds(c00, c10, c01, c11, m, edge_contrast);
+// Whether a square whose corners and centre are known is split (the file's comment);
+// `threshold` is already scaled to the square's level.
+inline bool square_differs(const Vec3& c00, const Vec3& c10, const Vec3& c01, const Vec3& c11, const Vec3& m,
+                           float threshold) {
+  return max_abs(m - (c00 + c10 + c01 + c11) * 0.25f) > threshold;
 }
 
 // Whether a quarter, its four corners known, gets a centre ray: its corners span more than
 // twice the threshold in some channel (the most its centre could then deviate from their mean
-// is about the threshold), or lie across an edge.
-inline bool corners_differ(const SignedSample& c00, const SignedSample& c10, const SignedSample& c01,
-                           const SignedSample& c11, float threshold, float edge_contrast) {
-  const Vec3 lo = min_v(min_v(c00.colour, c10.colour), min_v(c01.colour, c11.colour));
-  const Vec3 hi = max_v(max_v(c00.colour, c10.colour), max_v(c01.colour, c11.colour));
-  if (max_abs(hi - lo) > 2.0f * threshold) return true;
-  return edge_contrast_exceeds(c00, c10, c01, c11, c11, edge_contrast);
+// is about the threshold).
+inline bool corners_differ(const Vec3& c00, const Vec3& c10, const Vec3& c01, const Vec3& c11, float threshold) {
+  return max_abs(max_v(max_v(c00, c10), max_v(c01, c11)) - min_v(min_v(c00, c10), min_v(c01, c11))) > 2.0f * threshold;
 }
 
 // One pixel's adaptive refinement on the fine lattice (coordinates X, Y in units of
@@ -193,31 +153,31 @@ struct AdaptivePixel {
   float unit;       // 1 / 2^shift
   float threshold;
 
-  SignedSample traced(uint32_t X, uint32_t Y) { return sample(trace, float(X) * unit, float(Y) * unit); }
+  Vec3 traced(uint32_t X, uint32_t Y) { return sample(trace, float(X) * unit, float(Y) * unit); }
 
   // The colour at lattice point (X, Y): from the cache if it lies on a pixel boundary and is
   // there, else traced (and kept if on a boundary).
-  SignedSample at(uint32_t X, uint32_t Y) {
+  Vec3 at(uint32_t X, uint32_t Y) {
     const uint32_t side_mask = (1u << shift) - 1u;
     if ((Y & side_mask) == 0) {  // on a horizontal boundary (corners included)
       const uint32_t row = (Y >> shift) & 1u;
       const uint32_t slot = (X >> 1) & (SampleCache::kLineSlots - 1u);
       const uint32_t tag = (Y >> shift) << 12 | X >> 9;
-      if (cache->line_tag[row][slot] == tag) return cache->line_sample[row][slot];
-      const SignedSample v = traced(X, Y);
+      if (cache->line_tag[row][slot] == tag) return cache->line_colour[row][slot];
+      const Vec3 v = traced(X, Y);
       cache->line_tag[row][slot] = tag;
-      cache->line_sample[row][slot] = v;
+      cache->line_colour[row][slot] = v;
       return v;
     }
     if ((X & side_mask) == 0) {  // on a vertical boundary, between two corners
       const uint32_t column = X >> shift;
       const uint32_t parity = column & 1u;
       const uint32_t slot = (Y >> 1) & (SampleCache::kEdgeSlots - 1u);
-      if (cache->edge_x[parity][slot] == column && cache->edge_y[parity][slot] == Y) return cache->edge_sample[parity][slot];
-      const SignedSample v = traced(X, Y);
+      if (cache->edge_x[parity][slot] == column && cache->edge_y[parity][slot] == Y) return cache->edge_colour[parity][slot];
+      const Vec3 v = traced(X, Y);
       cache->edge_x[parity][slot] = column;
       cache->edge_y[parity][slot] = Y;
-      cache->edge_sample[parity][slot] = v;
+      cache->edge_colour[parity][slot] = v;
       return v;
     }
     return traced(X, Y);
@@ -225,15 +185,15 @@ struct AdaptivePixel {
 
   // The square at (X0, Y0) of side `side` (even) with its corners (c00 top left, c10 top
   // right, c01 bottom left, c11 bottom right) and centre m already known.
-  Vec3 refine(uint32_t X0, uint32_t Y0, uint32_t side, const SignedSample& c00, const SignedSample& c10,
-              const SignedSample& c01, const SignedSample& c11, const SignedSample& m, uint32_t levels, float scale) {
-    if (levels == 0 || !square_differs(c00, c10, c01, c11, m, threshold * scale, kAdaptiveEdgeContrast * scale))
-      return (c00.colour + c10.colour + c01.colour + c11.colour) * 0.125f + m.colour * 0.5f;
+  Vec3 refine(uint32_t X0, uint32_t Y0, uint32_t side, const Vec3& c00, const Vec3& c10,
+              const Vec3& c01, const Vec3& c11, const Vec3& m, uint32_t levels, float scale) {
+    if (levels == 0 || !square_differs(c00, c10, c01, c11, m, threshold * scale))
+      return (c00 + c10 + c01 + c11) * 0.125f + m * 0.5f;
     const uint32_t h = side >> 1;
-    const SignedSample top = at(X0 + h, Y0);
-    const SignedSample left = at(X0, Y0 + h);
-    const SignedSample right = at(X0 + side, Y0 + h);
-    const SignedSample bottom = at(X0 + h, Y0 + side);
+    const Vec3 top = at(X0 + h, Y0);
+    const Vec3 left = at(X0, Y0 + h);
+    const Vec3 right = at(X0 + side, Y0 + h);
+    const Vec3 bottom = at(X0 + h, Y0 + side);
     const uint32_t next = levels - 1;
     // One statement each: the order of the rays (and of the cache's fills) is the reading
     // order on every compiler, not an unspecified order of the operands of +.
@@ -250,10 +210,9 @@ struct AdaptivePixel {
   // and is refined further; one whose corners agree is their mean (the bilinear patch through
   // them), without another ray. An edge through a square crosses two or three of its quarters,
   // so this saves the others' centres (and their further levels).
-  Vec3 quarter(uint32_t X0, uint32_t Y0, uint32_t side, const SignedSample& c00, const SignedSample& c10,
-               const SignedSample& c01, const SignedSample& c11, uint32_t levels, float scale) {
-    if (!corners_differ(c00, c10, c01, c11, threshold * scale, kAdaptiveEdgeContrast * scale))
-      return (c00.colour + c10.colour + c01.colour + c11.colour) * 0.25f;
+  Vec3 quarter(uint32_t X0, uint32_t Y0, uint32_t side, const Vec3& c00, const Vec3& c10,
+               const Vec3& c01, const Vec3& c11, uint32_t levels, float scale) {
+    if (!corners_differ(c00, c10, c01, c11, threshold * scale)) return (c00 + c10 + c01 + c11) * 0.25f;
     const uint32_t h = side >> 1;
     return refine(X0, Y0, side, c00, c10, c01, c11, traced(X0 + h, Y0 + h), levels, scale);
   }
@@ -261,11 +220,10 @@ struct AdaptivePixel {
 
 }  // namespace supersampling_detail
 
-// The colour of pixel (x, y) under `spec`, every primary ray traced through `trace(fx, fy)`.
-// `samples` is used by the adaptive mode only (and must then be non-null and cleared once
-// before the first pixel).
+// The colour of pixel (x, y) under an off or uniform `spec`, every primary ray traced through
+// `trace(fx, fy)`.
 template <class Trace>
-Vec3 supersample_pixel(const SupersampleSpec& spec, SampleCache* samples, uint32_t x, uint32_t y, Trace&& trace) {
+Vec3 supersample_uniform_pixel(const SupersampleSpec& spec, uint32_t x, uint32_t y, Trace&& trace) {
   const float fx = static_cast<float>(x);
   const float fy = static_cast<float>(y);
   if (spec.mode == kSupersampleUniform && spec.level > 1) {
@@ -275,23 +233,34 @@ Vec3 supersample_pixel(const SupersampleSpec& spec, SampleCache* samples, uint32
     for (uint32_t j = 0; j < n; ++j) {
       const float sy = fy + (static_cast<float>(j) + 0.5f) / side;
       for (uint32_t i = 0; i < n; ++i)
-        sum = sum + supersampling_detail::sample(trace, fx + (static_cast<float>(i) + 0.5f) / side, sy).colour;
+        sum = sum + supersampling_detail::sample(trace, fx + (static_cast<float>(i) + 0.5f) / side, sy);
     }
     return sum * (1.0f / (side * side));
   }
-  if (spec.mode == kSupersampleAdaptive) {
-    const uint32_t shift = spec.level + 1u;
-    const uint32_t side = 1u << shift;
-    supersampling_detail::AdaptivePixel<Trace> p{samples, trace, shift, 1.0f / static_cast<float>(side), spec.threshold};
-    const uint32_t X = x << shift, Y = y << shift;
-    const SignedSample c00 = p.at(X, Y);
-    const SignedSample c10 = p.at(X + side, Y);
-    const SignedSample c01 = p.at(X, Y + side);
-    const SignedSample c11 = p.at(X + side, Y + side);
-    const SignedSample m = p.traced(X + (side >> 1), Y + (side >> 1));
-    return p.refine(X, Y, side, c00, c10, c01, c11, m, spec.level, 1.0f);
-  }
-  return supersampling_detail::sample(trace, fx + 0.5f, fy + 0.5f).colour;  // off, and uniform 1 x 1
+  return supersampling_detail::sample(trace, fx + 0.5f, fy + 0.5f);  // off, and uniform 1 x 1
+}
+
+// The colour of pixel (x, y) under an adaptive `spec`; `samples` must be non-null and cleared
+// once before the first pixel.
+template <class Trace>
+Vec3 supersample_adaptive_pixel(const SupersampleSpec& spec, SampleCache* samples, uint32_t x, uint32_t y, Trace&& trace) {
+  const uint32_t shift = spec.level + 1u;
+  const uint32_t side = 1u << shift;
+  supersampling_detail::AdaptivePixel<Trace> p{samples, trace, shift, 1.0f / static_cast<float>(side), spec.threshold};
+  const uint32_t X = x << shift, Y = y << shift;
+  const Vec3 c00 = p.at(X, Y);
+  const Vec3 c10 = p.at(X + side, Y);
+  const Vec3 c01 = p.at(X, Y + side);
+  const Vec3 c11 = p.at(X + side, Y + side);
+  const Vec3 m = p.traced(X + (side >> 1), Y + (side >> 1));
+  return p.refine(X, Y, side, c00, c10, c01, c11, m, spec.level, 1.0f);
+}
+
+// Either of the two, by `spec.mode` (`samples` as for the adaptive mode; unused otherwise).
+template <class Trace>
+Vec3 supersample_pixel(const SupersampleSpec& spec, SampleCache* samples, uint32_t x, uint32_t y, Trace&& trace) {
+  if (spec.mode == kSupersampleAdaptive) return supersample_adaptive_pixel(spec, samples, x, y, trace);
+  return supersample_uniform_pixel(spec, x, y, trace);
 }
 
 }  // namespace cellrt::tracer

@@ -264,17 +264,6 @@ void render_item(const SceneView& scene, const PixelCamera& cam, const PixelRect
         ++work.primary_rays;
         return trace_path(scene, sample_ray(cam, fx, fy), a.max_depth, a.accel, &work);
       };
-      // Adaptive sampling also asks what each sample's path met (its signature, the split
-      // test's geometric and shadow edges: tracer/shared/sample_signature.h).
-      auto trace_signed_sample = [&](float fx, float fy) {
-        if (empty_cell) return SignedSample{miss, kMissSignature};
-        ++work.primary_rays;
-        return trace_signed_path(scene, sample_ray(cam, fx, fy), a.max_depth, a.accel, &work);
-      };
-      auto pixel_colour = [&](uint32_t x, uint32_t y) {
-        return ss.mode == kSupersampleAdaptive ? supersample_pixel(ss, g_samples, x, y, trace_signed_sample)
-                                               : supersample_pixel(ss, g_samples, x, y, trace_sample);
-      };
       bool have_background = false;
       Vec3 background{0.0f, 0.0f, 0.0f};
       FramePixel* out = pixels;
@@ -282,11 +271,11 @@ void render_item(const SceneView& scene, const PixelCamera& cam, const PixelRect
         for (uint32_t x = x0; x < x0 + w; ++x, ++out) {
           empty_cell = !covered && !pixel_covered(x, y);
           if (empty_cell && !have_background) {
-            background = pixel_colour(x, y);
+            background = supersample_pixel(ss, g_samples, x, y, trace_sample);
             have_background = true;
           }
           if (empty_cell) ++g_counters.skipped_pixels;
-          const Vec3 c = empty_cell ? background : pixel_colour(x, y);
+          const Vec3 c = empty_cell ? background : supersample_pixel(ss, g_samples, x, y, trace_sample);
           *out = FramePixel{c.x, c.y, c.z, 1.0f};
         }
       }
