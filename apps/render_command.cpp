@@ -56,8 +56,8 @@ options:
   --supersample N|adaptive[:DEPTH,THRESHOLD]
                            primary rays per pixel: N x N on a uniform grid (1..16), or
                            adaptive corner/centre subdivision where a square's centre is
-                           more than THRESHOLD (linear RGB) from its corners' mean or an edge
-                           crosses it, DEPTH levels deep (default adaptive:2,0.005; docs/tracer.md)
+                           more than THRESHOLD (linear RGB) from its corners' mean, DEPTH
+                           levels deep (default adaptive:2,0.005; docs/tracer.md)
   --out FILE.png|FILE.pfm  output (default out/render.png; the directory is created). A new
                            or regular file only, never the scene file, a device or a FIFO.
                            A name ending .pfm writes a 32-bit float PFM (linear, unclamped)
