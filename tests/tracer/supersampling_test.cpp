@@ -60,11 +60,13 @@ TEST(Supersampling, UniformTracesTheNByNGridAndAveragesIt) {
 }
 
 TEST(Supersampling, AdaptiveSplitsAnEdgePixelAsWorkedByHand) {
-  // Edge at x = 0.3 in pixel (0, 0). Corners 1 0 / 1 0, centre 0: contrast 1 > 0.1, split.
-  // Quarters (level 0 left, so each is 1/8 of its corners + 1/2 of its centre):
-  //   top left: corners (0,0)=1 (.5,0)=0 (0,.5)=1 (.5,.5)=0, centre (.25,.25)=1 -> 2/8 + 1/2 = 0.75
-  //   top right, bottom right: all 0 -> 0;  bottom left: as top left -> 0.75
-  // Pixel = (0.75 + 0 + 0.75 + 0) / 4 = 0.375 (the true coverage is 0.3); 5 + 8 = 13 rays.
+  // Edge at x = 0.3 in pixel (0, 0). Corners 1 0 / 1 0, centre 0: the centre is 0.5 from the
+  // corners' mean, more than 0.1: split, the four edge midpoints. Quarters (level 0 left):
+  //   top left: corners (0,0)=1 (.5,0)=0 (0,.5)=1 (.5,.5)=0 span 1, more than 2 x 0.2 (the
+  //     threshold doubled at level 1): centre (.25,.25)=1 traced,
+  //     1/8 of its corners + 1/2 of its centre -> 2/8 + 1/2 = 0.75
+  //   top right, bottom right: corners all 0, no centre ray -> 0;  bottom left: as top left -> 0.75
+  // Pixel = (0.75 + 0 + 0.75 + 0) / 4 = 0.375 (the true coverage is 0.3); 5 + 4 + 2 = 11 rays.
   SampleCache cache;
   clear_sample_cache(&cache);
   Recorder r;
@@ -72,11 +74,11 @@ TEST(Supersampling, AdaptiveSplitsAnEdgePixelAsWorkedByHand) {
   const Vec3 c = supersample_pixel(adaptive(1, 0.1f), &cache, 0, 0, r);
   EXPECT_EQ(c.x, 0.375f);
   EXPECT_EQ(c.z, 0.375f);
-  ASSERT_EQ(r.samples.size(), 13u);
+  ASSERT_EQ(r.samples.size(), 11u);
   const std::vector<std::pair<float, float>> expected = {
       {0, 0}, {1, 0}, {0, 1}, {1, 1}, {0.5f, 0.5f},                          // corners, centre
       {0.5f, 0}, {0, 0.5f}, {1, 0.5f}, {0.5f, 1},                            // edge midpoints
-      {0.25f, 0.25f}, {0.75f, 0.25f}, {0.25f, 0.75f}, {0.75f, 0.75f}};       // quarter centres
+      {0.25f, 0.25f}, {0.25f, 0.75f}};                                       // the left quarters' centres
   EXPECT_EQ(r.samples, expected);
 }
 
@@ -90,7 +92,10 @@ TEST(Supersampling, AdaptiveWithoutContrastOrLevelsDoesNotSplit) {
     EXPECT_EQ(r.samples.size(), 5u);
     EXPECT_EQ(c.x, 0.25f);  // two white corners of 1/8 each, black centre
   }
-  // Contrast (0.55 - 0.5) / (0.55 + 0.5) = 0.048: under 0.05, no split; over 0.04, split.
+  // Corners 0.55 0.5 / 0.55 0.5, centre 0.5: 0.025 from the corners' mean. Threshold 0.03: no
+  // split (5 rays). 0.02: split (+ 4 midpoints), but the left quarters' corners span 0.05, not
+  // more than 2 x 0.04 (twice the threshold doubled at level 1): no centres. 0.01: they get
+  // centres (5 + 4 + 2). A linear ramp never splits (the colour test has nothing to correct).
   auto two_tone = [](std::vector<int>* n) {
     return [n](float fx, float) {
       n->push_back(0);
@@ -98,7 +103,8 @@ TEST(Supersampling, AdaptiveWithoutContrastOrLevelsDoesNotSplit) {
       return Vec3{v, 0.5f, 0.5f};
     };
   };
-  for (const auto& [threshold, rays] : {std::pair<float, size_t>{0.05f, 5u}, std::pair<float, size_t>{0.04f, 13u}}) {
+  for (const auto& [threshold, rays] :
+       {std::pair<float, size_t>{0.03f, 5u}, std::pair<float, size_t>{0.02f, 9u}, std::pair<float, size_t>{0.01f, 11u}}) {
     SampleCache cache;
     clear_sample_cache(&cache);
     std::vector<int> n;
@@ -127,10 +133,13 @@ TEST(Supersampling, AdaptiveSharesCornersWithTheNeighbours) {
 }
 
 TEST(Supersampling, AdaptiveSharesEdgeMidpointsWithTheNeighbours) {
-  // White below the diagonal fx + fy = 1.5: pixels (0, 0), (1, 0) and (0, 1) all split once.
-  // (0, 0): 4 corners + centre + 4 edge midpoints + 4 quarter centres = 13.
-  // (1, 0): corners (1, 0), (1, 1) and its left midpoint (1, 0.5) are (0, 0)'s: 2 + 1 + 3 + 4.
-  // (0, 1): corners (0, 1), (1, 1) and its top midpoint (0.5, 1) are (0, 0)'s: 2 + 1 + 3 + 4.
+  // White where fx + fy < 1.5: pixels (0, 0), (1, 0) and (0, 1) all split once.
+  // (0, 0): 4 corners + centre + 4 edge midpoints + the centres of the 3 quarters the
+  //   diagonal crosses (the top left one's corners are all white) = 12.
+  // (1, 0): corners (1, 0), (1, 1) and its left midpoint (1, 0.5) are (0, 0)'s: 2 new corners
+  //   + centre + 3 midpoints + 1 quarter centre (only the top left quarter's corner (1, 0) is
+  //   white) = 7.
+  // (0, 1): the mirror image of (1, 0) about the diagonal: 7.
   std::vector<std::pair<float, float>> traced;
   auto diagonal = [&traced](float fx, float fy) {
     traced.emplace_back(fx, fy);
@@ -142,7 +151,7 @@ TEST(Supersampling, AdaptiveSharesEdgeMidpointsWithTheNeighbours) {
   const SupersampleSpec s = adaptive(1, 0.1f);
   Vec3 shared[3];
   const uint32_t px[3][2] = {{0, 0}, {1, 0}, {0, 1}};
-  const size_t rays[3] = {13, 10, 10};
+  const size_t rays[3] = {12, 7, 7};
   for (int k = 0; k < 3; ++k) {
     traced.clear();
     shared[k] = supersample_pixel(s, &cache, px[k][0], px[k][1], diagonal);
@@ -163,16 +172,41 @@ TEST(Supersampling, AdaptiveSharesEdgeMidpointsWithTheNeighbours) {
   std::vector<std::pair<float, float>> left_edge;
   auto ramp = [&left_edge](float fx, float fy) {
     if (fx == 11.0f) left_edge.emplace_back(fx, fy);
-    // A vertical ramp over row 5: every square of side 1/4 or more has contrast above 0.1
-    // (the weakest, y 5.75..6, (1 - 0.75) / (1 + 0.75) = 0.14), so both pixels split to depth 3.
-    const float v = fy - 5.0f;
+    // A parabola over row 5, v = (y - 5)^2: the centre of a square of side s lies s^2/4 below
+    // its corners' mean and a quarter's corners span at least s^2, so at threshold 0.001
+    // (0.004 at level 2) every square down to side 1/4 splits: both pixels reach depth 3.
+    const float v = (fy - 5.0f) * (fy - 5.0f);
     return Vec3{v, v, v};
   };
-  supersample_pixel(adaptive(3, 0.1f), &deep, 10, 5, ramp);
+  supersample_pixel(adaptive(3, 0.001f), &deep, 10, 5, ramp);
   const size_t on_edge = left_edge.size();
   EXPECT_EQ(on_edge, 2u + 7u);
-  supersample_pixel(adaptive(3, 0.1f), &deep, 11, 5, ramp);
+  supersample_pixel(adaptive(3, 0.001f), &deep, 11, 5, ramp);
   EXPECT_EQ(left_edge.size(), on_edge);
+}
+
+TEST(Supersampling, AdaptiveLimitDoublesPerLevel) {
+  // A parabola across pixel (0, 0), v = 4 (x - 1/2)^2: corners 1, centre 0, 1 from the
+  // corners' mean: split at threshold 0.1, + 4 midpoints (top and bottom 0, left and right 1).
+  // Each quarter's corners span 1 > 2 x 0.2 (the threshold doubled at level 1): a centre each,
+  // v = 1/4, 1/4 from its corners' mean (1/2), more than 0.2: each splits again, + 4 midpoints
+  // (a midpoint inside the pixel that two quarters share is traced by each: only samples on
+  // pixel boundaries are cached). Their quarters' corners span at most 3/4, not more than
+  // 2 x 0.4: no more centres. 5 + 4 + 4 x (1 + 4) = 29.
+  // At threshold 0.15 the quarters' centres are 1/4 from their corners' mean, under 0.3 (the
+  // threshold doubled): no second level, 5 + 4 + 4 = 13.
+  for (const auto& [threshold, rays] : {std::pair<float, size_t>{0.1f, 29u}, std::pair<float, size_t>{0.15f, 13u}}) {
+    SampleCache cache;
+    clear_sample_cache(&cache);
+    size_t n = 0;
+    supersample_pixel(adaptive(2, threshold), &cache, 0, 0, [&n](float fx, float) {
+      ++n;
+      const float v = 4.0f * (fx - 0.5f) * (fx - 0.5f);
+      return Vec3{v, v, v};
+    });
+    EXPECT_EQ(n, rays) << threshold;
+  }
+  EXPECT_EQ(kAdaptiveLevelScale, 2.0f);
 }
 
 TEST(Supersampling, SpecErrors) {

@@ -6,18 +6,26 @@
 //   uniform   n x n samples at (x + (i + 1/2)/n, y + (j + 1/2)/n), i, j in 0..n-1, averaged
 //             (a box filter). n = 1 is exactly `off`.
 //   adaptive  Whitted's (1980) corner/centre subdivision, the thesis's proposal: trace the
-//             pixel's four corners and its centre; if the five colours differ in contrast by
-//             more than the threshold (Mitchell 1987: (max - min) / (max + min) in any channel)
-//             and levels remain, split the square into four, trace the four edge midpoints and
-//             the four new centres, and refine each quarter the same way. A square that is not
-//             split is worth 1/8 of each corner plus 1/2 of its centre: the areas of their cells
-//             in the corner/centre (quincunx) lattice, where each corner is shared by four
-//             squares. A split square is the mean of its quarters.
+//             pixel's four corners and its centre; if they differ (below) and levels remain,
+//             split the square into four and trace the four edge midpoints; a quarter whose
+//             four corners then differ gets its centre traced and is refined the same way, one
+//             whose corners agree is their mean (the bilinear patch through them, no ray). A
+//             square that is not split is worth 1/8 of each corner plus 1/2 of its centre: the
+//             areas of their cells in the corner/centre (quincunx) lattice, where each corner is
+//             shared by four squares. A split square is the mean of its quarters.
 //             Samples on pixel boundaries (the corners, and the edge midpoints of split
 //             squares) are shared with the neighbouring pixels through a SampleCache (each is
 //             traced once while it stays in the cache): a smooth area costs about two rays per
 //             pixel (a corner and a centre), and an edge pixel next to a split neighbour finds
 //             half of its edge samples already traced.
+//             The samples of a square differ when, in some channel of linear RGB, the centre
+//             is further than THRESHOLD from the corners' mean: the part of the colour a
+//             bilinear patch through the corners does not explain, which is the error the
+//             unsplit estimate makes (a linear ramp, however steep, is exact unsplit; a
+//             highlight's curve or an edge is not). A quarter, whose centre is not traced
+//             yet, differs when its corners span more than twice THRESHOLD. The limit doubles
+//             at each level below the pixel: a square of a quarter of the area moves the pixel
+//             a quarter as much.
 // Positions are in pixels on the view plane: (fx, fy) looks along
 // top_left + fx * pixel_dx + fy * pixel_dy (sample_ray). Deterministic: a sample's position and
 // hence its colour depend only on the pixel, never on the schedule, the SPE or the cache state.
@@ -42,12 +50,15 @@ constexpr uint32_t kSupersampleMaxSide = 16u;   // uniform: up to 16 x 16 = 256 
 constexpr uint32_t kSupersampleMaxDepth = 4u;   // adaptive: down to 1/16 of a pixel's side
 // `--supersample adaptive` without parameters (docs/tracer.md, "Supersampling").
 constexpr uint32_t kAdaptiveDefaultDepth = 2u;
-constexpr float kAdaptiveDefaultThreshold = 0.1f;
+constexpr float kAdaptiveDefaultThreshold = 0.005f;
+// How much each level below the pixel multiplies the threshold by (measured against 1, 1.41
+// and 4: docs/tracer.md).
+constexpr float kAdaptiveLevelScale = 2.0f;
 
 struct SupersampleSpec {
   uint32_t mode = kSupersampleOff;
   uint32_t level = 1;       // uniform: samples per side (n); adaptive: levels of subdivision
-  float threshold = 0.0f;   // adaptive: contrast above which a square is split
+  float threshold = 0.0f;   // adaptive: the centre's distance from its corners' mean above which a square is split
 };
 
 // Why `s` is not a valid spec, or nullptr.
@@ -113,17 +124,22 @@ __attribute__((noinline)) Vec3 sample(Trace& trace, float fx, float fy) {
   return trace(fx, fy);
 }
 
-// Mitchell's contrast test without a division: (max - min) > t (max + min), per channel.
-inline bool channel_exceeds(float a, float b, float c, float d, float e, float t) {
-  const float lo = min_f(min_f(min_f(a, b), min_f(c, d)), e);
-  const float hi = max_f(max_f(max_f(a, b), max_f(c, d)), e);
-  return hi - lo > t * (hi + lo);
+inline Vec3 min_v(const Vec3& a, const Vec3& b) { return Vec3{min_f(a.x, b.x), min_f(a.y, b.y), min_f(a.z, b.z)}; }
+inline Vec3 max_v(const Vec3& a, const Vec3& b) { return Vec3{max_f(a.x, b.x), max_f(a.y, b.y), max_f(a.z, b.z)}; }
+inline float max_abs(const Vec3& v) { return max_f(max_f(abs_f(v.x), abs_f(v.y)), abs_f(v.z)); }
+
+// Whether a square whose corners and centre are known is split (the file's comment);
+// `threshold` is already scaled to the square's level.
+inline bool square_differs(const Vec3& c00, const Vec3& c10, const Vec3& c01, const Vec3& c11, const Vec3& m,
+                           float threshold) {
+  return max_abs(m - (c00 + c10 + c01 + c11) * 0.25f) > threshold;
 }
 
-inline bool contrast_exceeds(const Vec3& c00, const Vec3& c10, const Vec3& c01, const Vec3& c11, const Vec3& m,
-                             float t) {
-  return channel_exceeds(c00.x, c10.x, c01.x, c11.x, m.x, t) || channel_exceeds(c00.y, c10.y, c01.y, c11.y, m.y, t) ||
-         channel_exceeds(c00.z, c10.z, c01.z, c11.z, m.z, t);
+// Whether a quarter, its four corners known, gets a centre ray: its corners span more than
+// twice the threshold in some channel (the most its centre could then deviate from their mean
+// is about the threshold).
+inline bool corners_differ(const Vec3& c00, const Vec3& c10, const Vec3& c01, const Vec3& c11, float threshold) {
+  return max_abs(max_v(max_v(c00, c10), max_v(c01, c11)) - min_v(min_v(c00, c10), min_v(c01, c11))) > 2.0f * threshold;
 }
 
 // One pixel's adaptive refinement on the fine lattice (coordinates X, Y in units of
@@ -169,35 +185,45 @@ struct AdaptivePixel {
 
   // The square at (X0, Y0) of side `side` (even) with its corners (c00 top left, c10 top
   // right, c01 bottom left, c11 bottom right) and centre m already known.
-  Vec3 refine(uint32_t X0, uint32_t Y0, uint32_t side, const Vec3& c00, const Vec3& c10, const Vec3& c01,
-              const Vec3& c11, const Vec3& m, uint32_t levels) {
-    if (levels == 0 || !contrast_exceeds(c00, c10, c01, c11, m, threshold))
+  Vec3 refine(uint32_t X0, uint32_t Y0, uint32_t side, const Vec3& c00, const Vec3& c10,
+              const Vec3& c01, const Vec3& c11, const Vec3& m, uint32_t levels, float scale) {
+    if (levels == 0 || !square_differs(c00, c10, c01, c11, m, threshold * scale))
       return (c00 + c10 + c01 + c11) * 0.125f + m * 0.5f;
     const uint32_t h = side >> 1;
-    const uint32_t q = side >> 2;
     const Vec3 top = at(X0 + h, Y0);
     const Vec3 left = at(X0, Y0 + h);
     const Vec3 right = at(X0 + side, Y0 + h);
     const Vec3 bottom = at(X0 + h, Y0 + side);
-    const Vec3 m00 = traced(X0 + q, Y0 + q);
-    const Vec3 m10 = traced(X0 + h + q, Y0 + q);
-    const Vec3 m01 = traced(X0 + q, Y0 + h + q);
-    const Vec3 m11 = traced(X0 + h + q, Y0 + h + q);
     const uint32_t next = levels - 1;
-    const Vec3 sum = refine(X0, Y0, h, c00, top, left, m, m00, next) + refine(X0 + h, Y0, h, top, c10, m, right, m10, next) +
-                     refine(X0, Y0 + h, h, left, m, c01, bottom, m01, next) +
-                     refine(X0 + h, Y0 + h, h, m, right, bottom, c11, m11, next);
-    return sum * 0.25f;
+    // One statement each: the order of the rays (and of the cache's fills) is the reading
+    // order on every compiler, not an unspecified order of the operands of +.
+    const float nsc = scale * kAdaptiveLevelScale;
+    const Vec3 q00 = quarter(X0, Y0, h, c00, top, left, m, next, nsc);
+    const Vec3 q10 = quarter(X0 + h, Y0, h, top, c10, m, right, next, nsc);
+    const Vec3 q01 = quarter(X0, Y0 + h, h, left, m, c01, bottom, next, nsc);
+    const Vec3 q11 = quarter(X0 + h, Y0 + h, h, m, right, bottom, c11, next, nsc);
+    return (q00 + q10 + q01 + q11) * 0.25f;
+  }
+
+  // A quarter of a split square, its four corners known (the square's corner, two edge
+  // midpoints and its centre): only a quarter whose own corners differ gets a centre sample
+  // and is refined further; one whose corners agree is their mean (the bilinear patch through
+  // them), without another ray. An edge through a square crosses two or three of its quarters,
+  // so this saves the others' centres (and their further levels).
+  Vec3 quarter(uint32_t X0, uint32_t Y0, uint32_t side, const Vec3& c00, const Vec3& c10,
+               const Vec3& c01, const Vec3& c11, uint32_t levels, float scale) {
+    if (!corners_differ(c00, c10, c01, c11, threshold * scale)) return (c00 + c10 + c01 + c11) * 0.25f;
+    const uint32_t h = side >> 1;
+    return refine(X0, Y0, side, c00, c10, c01, c11, traced(X0 + h, Y0 + h), levels, scale);
   }
 };
 
 }  // namespace supersampling_detail
 
-// The colour of pixel (x, y) under `spec`, every primary ray traced through `trace(fx, fy)`.
-// `samples` is used by the adaptive mode only (and must then be non-null and cleared once
-// before the first pixel).
+// The colour of pixel (x, y) under an off or uniform `spec`, every primary ray traced through
+// `trace(fx, fy)`.
 template <class Trace>
-Vec3 supersample_pixel(const SupersampleSpec& spec, SampleCache* samples, uint32_t x, uint32_t y, Trace&& trace) {
+Vec3 supersample_uniform_pixel(const SupersampleSpec& spec, uint32_t x, uint32_t y, Trace&& trace) {
   const float fx = static_cast<float>(x);
   const float fy = static_cast<float>(y);
   if (spec.mode == kSupersampleUniform && spec.level > 1) {
@@ -206,23 +232,35 @@ Vec3 supersample_pixel(const SupersampleSpec& spec, SampleCache* samples, uint32
     Vec3 sum{0.0f, 0.0f, 0.0f};
     for (uint32_t j = 0; j < n; ++j) {
       const float sy = fy + (static_cast<float>(j) + 0.5f) / side;
-      for (uint32_t i = 0; i < n; ++i) sum = sum + supersampling_detail::sample(trace, fx + (static_cast<float>(i) + 0.5f) / side, sy);
+      for (uint32_t i = 0; i < n; ++i)
+        sum = sum + supersampling_detail::sample(trace, fx + (static_cast<float>(i) + 0.5f) / side, sy);
     }
     return sum * (1.0f / (side * side));
   }
-  if (spec.mode == kSupersampleAdaptive) {
-    const uint32_t shift = spec.level + 1u;
-    const uint32_t side = 1u << shift;
-    supersampling_detail::AdaptivePixel<Trace> p{samples, trace, shift, 1.0f / static_cast<float>(side), spec.threshold};
-    const uint32_t X = x << shift, Y = y << shift;
-    const Vec3 c00 = p.at(X, Y);
-    const Vec3 c10 = p.at(X + side, Y);
-    const Vec3 c01 = p.at(X, Y + side);
-    const Vec3 c11 = p.at(X + side, Y + side);
-    const Vec3 m = p.traced(X + (side >> 1), Y + (side >> 1));
-    return p.refine(X, Y, side, c00, c10, c01, c11, m, spec.level);
-  }
   return supersampling_detail::sample(trace, fx + 0.5f, fy + 0.5f);  // off, and uniform 1 x 1
+}
+
+// The colour of pixel (x, y) under an adaptive `spec`; `samples` must be non-null and cleared
+// once before the first pixel.
+template <class Trace>
+Vec3 supersample_adaptive_pixel(const SupersampleSpec& spec, SampleCache* samples, uint32_t x, uint32_t y, Trace&& trace) {
+  const uint32_t shift = spec.level + 1u;
+  const uint32_t side = 1u << shift;
+  supersampling_detail::AdaptivePixel<Trace> p{samples, trace, shift, 1.0f / static_cast<float>(side), spec.threshold};
+  const uint32_t X = x << shift, Y = y << shift;
+  const Vec3 c00 = p.at(X, Y);
+  const Vec3 c10 = p.at(X + side, Y);
+  const Vec3 c01 = p.at(X, Y + side);
+  const Vec3 c11 = p.at(X + side, Y + side);
+  const Vec3 m = p.traced(X + (side >> 1), Y + (side >> 1));
+  return p.refine(X, Y, side, c00, c10, c01, c11, m, spec.level, 1.0f);
+}
+
+// Either of the two, by `spec.mode` (`samples` as for the adaptive mode; unused otherwise).
+template <class Trace>
+Vec3 supersample_pixel(const SupersampleSpec& spec, SampleCache* samples, uint32_t x, uint32_t y, Trace&& trace) {
+  if (spec.mode == kSupersampleAdaptive) return supersample_adaptive_pixel(spec, samples, x, y, trace);
+  return supersample_uniform_pixel(spec, x, y, trace);
 }
 
 }  // namespace cellrt::tracer
