@@ -283,17 +283,12 @@ function(cellrt_add_timed_spu_module name)
   if(CELLRT_SANITIZE)
     set(link_defs "")
   endif()
-  # The checked build's relative relocations packed (DT_RELR, glibc 2.36), as render_spu's
-  # native build does: each of the checker's site records points at its file and function
-  # names, one .rela.dyn entry (24 B) each unpacked — 49 KB for render_spu, which the LS budget
-  # counts as image and which left no LS for a scene. The relocations are the host loader's
-  # bookkeeping, not SPU code. The timed build keeps its layout in release (tests pin its LS
-  # figures); under the sanitizers it is packed too: ASan's relocations were 60 KB of the
-  # render program's 245,568-byte timed image (188,224 packed), which left no LS for a scene.
-  set(link_relr "")
-  if(ARG_CHECKED OR CELLRT_SANITIZE)
-    set(link_relr -Wl,-z,pack-relative-relocs)
-  endif()
+  # Relative relocations packed (DT_RELR, glibc 2.36), in the timed and the checked build, as
+  # render_spu's native build does: each of the timing pass's and the checker's site records
+  # points at its file and function names, one .rela.dyn entry (24 B) each unpacked — 49 KB of
+  # render_spu's timed image, which the LS budget counts as image and which left no LS for a
+  # scene. The relocations are the host loader's bookkeeping, not SPU code.
+  set(link_relr -Wl,-z,pack-relative-relocs)
   add_custom_command(
     OUTPUT ${output}
     COMMAND ${CELLRT_SPU_CLANGXX} -shared -fPIC ${link_sanitize} -Wl,-Bsymbolic ${link_defs} ${link_relr}
