@@ -43,14 +43,21 @@ inline bool better_hit(float t, uint32_t kind, uint32_t index, const Hit& best) 
 // point, r^2 - |f - (f.d) d|^2 with f = o - c, and the stable roots q = -(b + sign(b) sqrt),
 // t0 = c/q, t1 = q/a (a = 1 for a unit direction). Returns the nearest root in (0, t_max],
 // or kNoHit.
+//
+// Early out, before the discriminant's square root and the division, for a sphere behind an
+// origin outside it (c > 0 and b >= 0: the common case for a secondary ray and the sphere it
+// leaves). It is exact for the computed values, not only in exact arithmetic: b >= 0 makes
+// q = -(b + root) <= 0, so t1 = q is no root in (0, t_max] and neither is t0 = c/q (c > 0
+// over q < 0; q == 0 is no hit anyway). So the answer is the full computation's, bit for bit.
 inline float intersect_sphere(const Ray& ray, const BlobSphere& s, float t_max) {
   const Vec3 f = ray.origin - s.center;
   const float b = dot(f, ray.dir);           // half the textbook b
-  const Vec3 l = f - ray.dir * b;            // closest point relative to the centre
   const float r2 = s.radius * s.radius;
+  const float c = dot(f, f) - r2;
+  if (c > 0.0f && b >= 0.0f) return kNoHit;  // behind an outside origin (see above)
+  const Vec3 l = f - ray.dir * b;            // closest point relative to the centre
   const float disc = r2 - dot(l, l);
   if (disc < 0.0f) return kNoHit;
-  const float c = dot(f, f) - r2;
   const float root = __builtin_sqrtf(disc);
   const float q = b >= 0.0f ? -(b + root) : -(b - root);
   if (q == 0.0f) return kNoHit;              // origin on the surface, tangent: t = 0 only
@@ -64,6 +71,27 @@ inline float intersect_sphere(const Ray& ray, const BlobSphere& s, float t_max) 
   if (t0 > 0.0f && t0 <= t_max) return t0;
   if (t1 > 0.0f && t1 <= t_max) return t1;
   return kNoHit;
+}
+
+// intersect_sphere(ray, s, t_max) != kNoHit, for any-hit (shadow) queries, with the same
+// float operations, so the same answer: a root in (0, t_max] exists when q is one (then the
+// division c/q is not needed), else when c/q is one. Which of the two is nearer does not
+// matter here.
+inline bool sphere_occludes(const Ray& ray, const BlobSphere& s, float t_max) {
+  const Vec3 f = ray.origin - s.center;
+  const float b = dot(f, ray.dir);
+  const float r2 = s.radius * s.radius;
+  const float c = dot(f, f) - r2;
+  if (c > 0.0f && b >= 0.0f) return false;
+  const Vec3 l = f - ray.dir * b;
+  const float disc = r2 - dot(l, l);
+  if (disc < 0.0f) return false;
+  const float root = __builtin_sqrtf(disc);
+  const float q = b >= 0.0f ? -(b + root) : -(b - root);
+  if (q == 0.0f) return false;
+  if (q > 0.0f && q <= t_max) return true;
+  const float t0 = c / q;
+  return t0 > 0.0f && t0 <= t_max;
 }
 
 // Ray/plane. A ray parallel to the plane (d.n == 0) never hits it, even when it lies in it.

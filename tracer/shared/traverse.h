@@ -50,6 +50,14 @@ constexpr float kParallelEpsilon = 1e-30f;
 // answer: traversal continues until the next node starts beyond the best hit found.
 constexpr float kLeafTMaxWiden = 1.0f / 1024.0f;
 
+// Element i of a blob section, by a plain load from `local` (the section's LS copy, hoisted
+// out of the loops by the caller: BlobArray::local()) or, when that is null, through the
+// software cache. Hoisted, the walk's loads do not re-read the view after every cache call.
+template <typename T>
+inline T blob_at(const T* local, const BlobArray<T>& a, uint32_t i) {
+  return local != nullptr ? local[i] : a[i];
+}
+
 inline void test_planes(const SceneView& s, const Ray& ray, Hit* best, TraceWork* w) {
   for (uint32_t i = 0; i < s.plane_count; ++i) {
     ++w->plane_tests;
@@ -107,13 +115,16 @@ __attribute__((noinline)) inline Hit nearest_hit_brute(const SceneView& s, const
   Hit best;
   test_planes(s, ray, &best, w);
   test_triangles_brute(s, ray, &best, w);
+  const BlobSphere* const local_spheres = s.spheres.local();
+  uint64_t sphere_hits = 0;
   for (uint32_t i = 0; i < s.sphere_count; ++i) {
-    ++w->sphere_tests;
-    const float t = intersect_sphere(ray, s.spheres[i], best.t);
+    const float t = intersect_sphere(ray, blob_at(local_spheres, s.spheres, i), best.t);
     if (t == kNoHit) continue;
-    ++w->sphere_hits;
+    ++sphere_hits;
     if (better_hit(t, kHitSphere, i, best)) best = Hit{t, kHitSphere, i};
   }
+  w->sphere_tests += s.sphere_count;
+  w->sphere_hits += sphere_hits;
   return best;
 }
 
@@ -180,12 +191,13 @@ inline void kd_walk(const SceneView& s, const Ray& ray, float best_t, TraceWork*
 
   // One spare entry: the far child's entry is stored before the walk knows it is needed.
   KdStackEntry stack[kKdStackSize + 1];
+  const KdNode* const local_nodes = s.nodes.local();
   uint32_t top = 0;
   uint32_t node_index = 0;
   uint64_t node_steps = 0, leaf_visits = 0, stack_pops = 0;
   for (;;) {
     if (t_min > best_t) break;  // everything left starts beyond the best hit (the stack is near to far)
-    const KdNode node = s.nodes[node_index];
+    const KdNode node = blob_at(local_nodes, s.nodes, node_index);
     if (!kd_is_leaf(node)) {
       ++node_steps;
       const uint32_t axis = kd_axis(node);
@@ -246,16 +258,31 @@ __attribute__((noinline)) inline Hit nearest_hit_kdtree(const SceneView& s, cons
   Hit best;
   test_planes(s, ray, &best, w);
   const TriangleRay tr = s.triangle_count != 0 ? triangle_ray(ray) : TriangleRay{};
+  const uint32_t* const local_indices = s.indices.local();
+  const BlobSphere* const local_spheres = s.spheres.local();
+  // Sphere counts in registers, added to *w once (a store per test costs the walk).
+  uint64_t sphere_tests = 0, sphere_hits = 0;
   kd_walk(s, ray, best.t, w, [&](uint32_t first, uint32_t count, float leaf_t_max) -> float {
     const float limit = leaf_t_max + leaf_t_max * kLeafTMaxWiden;
     for (uint32_t k = 0; k < count; ++k) {
-      uint32_t kind, i;
-      const float t = intersect_tree_prim(s, ray, tr, s.indices[first + k], best.t, &kind, &i, w);
-      if (t == kNoHit) continue;
+      const uint32_t prim = blob_at(local_indices, s.indices, first + k);
+      uint32_t kind = kHitSphere, i = prim;
+      float t;
+      if (kd_prim_is_sphere(prim, s.sphere_count)) {
+        ++sphere_tests;
+        t = intersect_sphere(ray, blob_at(local_spheres, s.spheres, prim), best.t);
+        if (t == kNoHit) continue;
+        ++sphere_hits;
+      } else {
+        t = intersect_tree_prim(s, ray, tr, prim, best.t, &kind, &i, w);
+        if (t == kNoHit) continue;
+      }
       if (t <= limit && better_hit(t, kind, i, best)) best = Hit{t, kind, i};
     }
     return best.t;
   });
+  w->sphere_tests += sphere_tests;
+  w->sphere_hits += sphere_hits;
   return best;
 }
 
@@ -266,13 +293,15 @@ __attribute__((noinline)) inline bool occluded_brute(const SceneView& s, const R
     if (intersect_plane(ray, s.planes[i], t_max) != kNoHit) return true;
   }
   if (occluded_triangles_brute(s, ray, t_max, w)) return true;
+  const BlobSphere* const local_spheres = s.spheres.local();
   for (uint32_t i = 0; i < s.sphere_count; ++i) {
-    ++w->sphere_tests;
-    if (intersect_sphere(ray, s.spheres[i], t_max) != kNoHit) {
+    if (sphere_occludes(ray, blob_at(local_spheres, s.spheres, i), t_max)) {
+      w->sphere_tests += i + 1u;
       ++w->sphere_hits;
       return true;
     }
   }
+  w->sphere_tests += s.sphere_count;
   return false;
 }
 
@@ -283,16 +312,30 @@ __attribute__((noinline)) inline bool occluded_kdtree(const SceneView& s, const 
   }
   bool found = false;
   const TriangleRay tr = s.triangle_count != 0 ? triangle_ray(ray) : TriangleRay{};
+  const uint32_t* const local_indices = s.indices.local();
+  const BlobSphere* const local_spheres = s.spheres.local();
+  uint64_t sphere_tests = 0, sphere_hits = 0;
   kd_walk(s, ray, t_max, w, [&](uint32_t first, uint32_t count, float) -> float {
     for (uint32_t k = 0; k < count; ++k) {
+      const uint32_t prim = blob_at(local_indices, s.indices, first + k);
+      if (kd_prim_is_sphere(prim, s.sphere_count)) {
+        ++sphere_tests;
+        // Any hit: sphere_occludes answers intersect_sphere(...) != kNoHit with fewer operations.
+        if (!sphere_occludes(ray, blob_at(local_spheres, s.spheres, prim), t_max)) continue;
+        ++sphere_hits;
+        found = true;
+        return -1.0f;
+      }
       uint32_t kind, i;
-      if (intersect_tree_prim(s, ray, tr, s.indices[first + k], t_max, &kind, &i, w) != kNoHit) {
+      if (intersect_tree_prim(s, ray, tr, prim, t_max, &kind, &i, w) != kNoHit) {
         found = true;
         return -1.0f;
       }
     }
     return t_max;
   });
+  w->sphere_tests += sphere_tests;
+  w->sphere_hits += sphere_hits;
   return found;
 }
 
