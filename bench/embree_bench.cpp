@@ -1,10 +1,11 @@
 // cellrt's threads backend against Embree 3 on the same Whitted scenes, in one run.
 //
 //   build/release/bin/cellrt_embree_bench [--width W --height H] [--depth D] [--threads N]
-//                                         [--scenes thesis|big|all] [--no-sim]
+//                                         [--scenes thesis|big|all] [--scene SPEC] [--no-sim]
 //
 // Scenes: the thesis's (random 0..80 spheres and the mirrored box, 10 lights, as the thesis
 // rendered them) and a 1,000-sphere random scene with 1 light; 800x600, 10 reflections.
+// --scene SPEC renders that one built-in scene instead (e.g. box:lights=10).
 // The peer: an Embree 3 Whitted renderer (RTC_GEOMETRY_TYPE_SPHERE_POINT, BVH of build quality
 // high, rtcIntersect1 / rtcOccluded1 per ray) that shades with cellrt's own shading code
 // (tracer/shared/whitted.h shade_path, the same rays by kind, counted on both sides and printed)
@@ -227,13 +228,14 @@ struct Options {
   uint32_t width = 800, height = 600, depth = 10;
   int threads = 0;  // 0: all cores
   std::string scenes = "all";
+  std::string scene;  // --scene: one built-in scene instead of the sets
   bool sim = true;
 };
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
                "embree_bench: %s\nusage: cellrt_embree_bench [--width W --height H] [--depth D] [--threads N] "
-               "[--scenes thesis|big|all] [--no-sim]\n",
+               "[--scenes thesis|big|all] [--scene SPEC] [--no-sim]\n",
                why);
   std::exit(2);
 }
@@ -254,6 +256,10 @@ Options parse(int argc, char** argv) {
     else if (a == "--depth") o.depth = uint32_t(number(0, 64));
     else if (a == "--threads") o.threads = int(number(1, 256));
     else if (a == "--no-sim") o.sim = false;
+    else if (a == "--scene") {
+      if (i + 1 >= argc) usage("--scene needs a value");
+      o.scene = argv[++i];
+    }
     else if (a == "--scenes") {
       if (i + 1 >= argc) usage("--scenes needs a value");
       o.scenes = argv[++i];
@@ -268,12 +274,27 @@ Options parse(int argc, char** argv) {
 
 }  // namespace
 
+int run(const Options& opt);
+
 int main(int argc, char** argv) {
   const Options opt = parse(argc, argv);
+  try {
+    return run(opt);
+  } catch (const std::exception& e) {  // a bad --scene, a render that fails
+    std::fprintf(stderr, "embree_bench: %s\n", e.what());
+    return 1;
+  }
+}
+
+int run(const Options& opt) {
   std::vector<std::pair<std::string, std::string>> scenes;  // (name, spec)
-  if (opt.scenes != "big")
-    for (int c = 0; c < ps3::kScenes; ++c) scenes.emplace_back(ps3::kSceneNames[c], ps3::kSceneSpecs[c]);
-  if (opt.scenes != "thesis") scenes.emplace_back("1000", "random:n=1000,lights=1");
+  if (!opt.scene.empty()) {
+    scenes.emplace_back(opt.scene, opt.scene);
+  } else {
+    if (opt.scenes != "big")
+      for (int c = 0; c < ps3::kScenes; ++c) scenes.emplace_back(ps3::kSceneNames[c], ps3::kSceneSpecs[c]);
+    if (opt.scenes != "thesis") scenes.emplace_back("1000", "random:n=1000,lights=1");
+  }
 
   std::printf("cellrt (threads backend, SPU render program, KD-tree) against Embree %d.%d.%d\n",
               RTC_VERSION_MAJOR, RTC_VERSION_MINOR, RTC_VERSION_PATCH);
@@ -320,7 +341,7 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
 
-  if (opt.sim && opt.scenes != "big") {
+  if (opt.sim && opt.scenes != "big" && opt.scene.empty()) {
     std::printf("\nSimulated PS3 (sim backend, 6 SPEs, ps3 preset) against the thesis's measured PS3 (6 SPUs), %ux%u:\n",
                 opt.width, opt.height);
     std::printf("%-6s %-24s %14s %14s %8s\n", "column", "scene", "simulated ms", "thesis ms", "ratio");

@@ -195,8 +195,10 @@ inline void kd_walk(const SceneView& s, const Ray& ray, float best_t, TraceWork*
   uint32_t top = 0;
   uint32_t node_index = 0;
   uint64_t node_steps = 0, leaf_visits = 0, stack_pops = 0;
+  // Everything left starts beyond the best hit (the stack is near to far): checked at the
+  // root and after each pop only, since an interior step changes neither t_min nor best_t.
+  if (t_min > best_t) return;
   for (;;) {
-    if (t_min > best_t) break;  // everything left starts beyond the best hit (the stack is near to far)
     const KdNode node = blob_at(local_nodes, s.nodes, node_index);
     if (!kd_is_leaf(node)) {
       ++node_steps;
@@ -246,6 +248,7 @@ inline void kd_walk(const SceneView& s, const Ray& ray, float best_t, TraceWork*
     node_index = stack[top].node;
     t_min = stack[top].t_min;
     t_max = stack[top].t_max;
+    if (t_min > best_t) break;
   }
   w->node_steps += node_steps;
   w->leaf_visits += leaf_visits;
