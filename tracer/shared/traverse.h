@@ -58,6 +58,14 @@ template <typename T>
 inline T blob_at(const T* local, const BlobArray<T>& a, uint32_t i) {
   return local != nullptr ? local[i] : a[i];
 }
+// The same for a large element, by reference: the LS copy in place, or `*spare` filled from
+// the cache (by value, a 32-byte sphere was copied to the stack and read back per test).
+template <typename T>
+inline const T& blob_ref(const T* local, const BlobArray<T>& a, uint32_t i, T* spare) {
+  if (local != nullptr) return local[i];
+  *spare = a[i];
+  return *spare;
+}
 
 inline void test_planes(const SceneView& s, const Ray& ray, Hit* best, TraceWork* w) {
   for (uint32_t i = 0; i < s.plane_count; ++i) {
@@ -117,9 +125,10 @@ __attribute__((noinline)) inline Hit nearest_hit_brute(const SceneView& s, const
   test_planes(s, ray, &best, w);
   test_triangles_brute(s, ray, &best, w);
   const BlobSphere* const local_spheres = s.spheres.local();
+  BlobSphere spare;  // a sphere read through the cache
   uint64_t sphere_hits = 0;
   for (uint32_t i = 0; i < s.sphere_count; ++i) {
-    const float t = intersect_sphere(ray, blob_at(local_spheres, s.spheres, i), best.t);
+    const float t = intersect_sphere(ray, blob_ref(local_spheres, s.spheres, i, &spare), best.t);
     if (t == kNoHit) continue;
     ++sphere_hits;
     if (better_hit(t, kHitSphere, i, best)) best = Hit{t, kHitSphere, i};
@@ -267,6 +276,7 @@ __attribute__((noinline)) inline Hit nearest_hit_kdtree(const SceneView& s, cons
   const TriangleRay tr = s.triangle_count != 0 ? triangle_ray(ray) : TriangleRay{};
   const uint32_t* const local_indices = s.indices.local();
   const BlobSphere* const local_spheres = s.spheres.local();
+  BlobSphere spare;  // a sphere read through the cache
   // Sphere counts in registers, added to *w once (a store per test costs the walk).
   uint64_t sphere_tests = 0, sphere_hits = 0;
   kd_walk(s, ray, best.t, w, [&](uint32_t first, uint32_t count, float leaf_t_max) -> float {
@@ -277,7 +287,7 @@ __attribute__((noinline)) inline Hit nearest_hit_kdtree(const SceneView& s, cons
       float t;
       if (kd_prim_is_sphere(prim, s.sphere_count)) {
         ++sphere_tests;
-        t = intersect_sphere(ray, blob_at(local_spheres, s.spheres, prim), best.t);
+        t = intersect_sphere(ray, blob_ref(local_spheres, s.spheres, prim, &spare), best.t);
         if (t == kNoHit) continue;
         ++sphere_hits;
       } else {
@@ -301,8 +311,9 @@ __attribute__((noinline)) inline bool occluded_brute(const SceneView& s, const R
   }
   if (occluded_triangles_brute(s, ray, t_max, w)) return true;
   const BlobSphere* const local_spheres = s.spheres.local();
+  BlobSphere spare;  // a sphere read through the cache
   for (uint32_t i = 0; i < s.sphere_count; ++i) {
-    if (sphere_occludes(ray, blob_at(local_spheres, s.spheres, i), t_max)) {
+    if (sphere_occludes(ray, blob_ref(local_spheres, s.spheres, i, &spare), t_max)) {
       w->sphere_tests += i + 1u;
       ++w->sphere_hits;
       return true;
@@ -321,6 +332,7 @@ __attribute__((noinline)) inline bool occluded_kdtree(const SceneView& s, const 
   const TriangleRay tr = s.triangle_count != 0 ? triangle_ray(ray) : TriangleRay{};
   const uint32_t* const local_indices = s.indices.local();
   const BlobSphere* const local_spheres = s.spheres.local();
+  BlobSphere spare;  // a sphere read through the cache
   uint64_t sphere_tests = 0, sphere_hits = 0;
   kd_walk(s, ray, t_max, w, [&](uint32_t first, uint32_t count, float) -> float {
     for (uint32_t k = 0; k < count; ++k) {
@@ -328,7 +340,7 @@ __attribute__((noinline)) inline bool occluded_kdtree(const SceneView& s, const 
       if (kd_prim_is_sphere(prim, s.sphere_count)) {
         ++sphere_tests;
         // Any hit: sphere_occludes answers intersect_sphere(...) != kNoHit with fewer operations.
-        if (!sphere_occludes(ray, blob_at(local_spheres, s.spheres, prim), t_max)) continue;
+        if (!sphere_occludes(ray, blob_ref(local_spheres, s.spheres, prim, &spare), t_max)) continue;
         ++sphere_hits;
         found = true;
         return -1.0f;
