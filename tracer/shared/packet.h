@@ -101,6 +101,8 @@ inline void packet_intersect_leaf(const SceneView& s, const RayPacket& p, const 
                                   uint32_t count, Float4 limit, Mask4 active, PacketHit* best, TraceWork* w) {
   const Float4 no_hit = Float4::splat(kNoHit);
   const uint32_t lanes = active_lanes(active);
+  const BlobSphere* const local_spheres = s.spheres.local();
+  BlobSphere spare;  // a sphere read through the cache
   for (uint32_t k = 0; k < count; ++k) {
     const uint32_t i = indices ? (*indices)[first + k] : first + k;
     if (!kd_prim_is_sphere(i, s.sphere_count)) {
@@ -108,7 +110,7 @@ inline void packet_intersect_leaf(const SceneView& s, const RayPacket& p, const 
       continue;
     }
     w->sphere_tests += lanes;
-    const Float4 t = packet_intersect_sphere(p, s.spheres[i], best->t);
+    const Float4 t = packet_intersect_sphere(p, blob_ref(local_spheres, s.spheres, i, &spare), best->t);
     const Mask4 found = active & ~cmpeq(t, no_hit);
     w->sphere_hits += active_lanes(found);
     packet_take(found & cmple(t, limit) & packet_better(t, i, *best), t, kHitSphere, i, best);

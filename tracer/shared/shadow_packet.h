@@ -85,13 +85,17 @@ __attribute__((noinline)) inline Mask4 packet_occluded_kdtree(const SceneView& s
   const Float4 zero = Float4::splat(0.0f);
 
   ShadowStackEntry stack[kKdStackSize];
+  const KdNode* const local_nodes = s.nodes.local();
+  const uint32_t* const local_indices = s.indices.local();
+  const BlobSphere* const local_spheres = s.spheres.local();
+  BlobSphere spare;  // a sphere read through the cache
   uint32_t top = 0;
   uint32_t node_index = 0;
   for (;;) {
     // A lane done (occluded) or whose next node starts beyond its reach drops out.
     active = active & live & cmple(t_min, t_max);
     if (any(active)) {
-      const KdNode node = s.nodes[node_index];
+      const KdNode node = blob_at(local_nodes, s.nodes, node_index);
       if (!kd_is_leaf(node)) {
         w->node_steps += active_lanes(active);
         const uint32_t axis = kd_axis(node);
@@ -133,11 +137,11 @@ __attribute__((noinline)) inline Mask4 packet_occluded_kdtree(const SceneView& s
       w->leaf_visits += active_lanes(active);
       const uint32_t leaf_first = kd_leaf_first(node), leaf_count = kd_leaf_count(node);
       for (uint32_t k = 0; k < leaf_count && any(active); ++k) {
-        const uint32_t prim = s.indices[leaf_first + k];
+        const uint32_t prim = blob_at(local_indices, s.indices, leaf_first + k);
         Mask4 hit;
         if (kd_prim_is_sphere(prim, s.sphere_count)) {
           w->sphere_tests += active_lanes(active);
-          hit = active & ~cmpeq(packet_intersect_sphere(p, s.spheres[prim], t_max), no_hit);
+          hit = active & ~cmpeq(packet_intersect_sphere(p, blob_ref(local_spheres, s.spheres, prim, &spare), t_max), no_hit);
           w->sphere_hits += active_lanes(hit);
         } else {
           hit = shadow_packet_triangle_lanes(s, p, prim, t_max, active, w);
