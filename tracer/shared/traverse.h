@@ -213,14 +213,16 @@ __attribute__((always_inline)) inline void kd_walk(const SceneView& s, const Ray
   if (t_min > best_t) return;
   for (;;) {
     const KdNode node = blob_at(local_nodes, s.nodes, node_index);
-    if (!kd_is_leaf(node)) {
+    if (__builtin_expect(!kd_is_leaf(node), 1)) {  // interior steps outnumber leaves
       ++node_steps;
       const uint32_t axis = kd_axis(node);
       const float split = kd_split(node);
       const uint32_t below = node_index + 1;
       const uint32_t above = kd_above_child(node);
       const float o = org[axis];
-      if (inv_dir[axis] == 0.0f) {
+      // The hints lay the rare paths out of line: on the SPU a taken branch without a hint
+      // costs an 18-cycle refill, and this test used to put one on every interior step.
+      if (__builtin_expect(inv_dir[axis] == 0.0f, 0)) {
         // Parallel to the split plane: only the side holding the origin, both if on it.
         if (o < split) {
           node_index = below;
@@ -243,7 +245,7 @@ __attribute__((always_inline)) inline void kd_walk(const SceneView& s, const Ray
       const bool first_only = t_plane > t_max || t_plane <= 0.0f;
       const bool second_only = !first_only && t_plane < t_min;
       const bool both = !first_only && !second_only;
-      if (both && top == kKdStackSize) {
+      if (__builtin_expect(both && top == kKdStackSize, 0)) {
         ++w->stack_overflows;
         break;
       }
