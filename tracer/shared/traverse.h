@@ -9,10 +9,12 @@
 
 #include <stdint.h>
 
-#include "tracer/shared/float4.h"
 #include "tracer/shared/ray.h"
 #include "tracer/shared/scene_view.h"
 #include "tracer/shared/triangle.h"
+// After scene_view.h: on the PPE float4.h brings <spu2vmx.h>, whose channel macros must not
+// precede spe_runtime's own channel functions (mfc_dma.h, through the software cache).
+#include "tracer/shared/float4.h"
 
 namespace cellrt::tracer {
 
