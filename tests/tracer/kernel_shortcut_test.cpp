@@ -1,7 +1,6 @@
 // The single-ray kernel's shortcuts give the full computation's answers bit for bit: the
 // sphere test's early out (a sphere behind an outside origin) and its any-hit form (no
-// division when q is a root), and the plane test's sign check before the division. The
-// reference routines below are the tests as they were before the shortcuts.
+// division when q is a root). The reference routine below is the test as it was before.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -32,15 +31,6 @@ float reference_sphere(const Ray& ray, const BlobSphere& s, float t_max) {
   }
   if (t0 > 0.0f && t0 <= t_max) return t0;
   if (t1 > 0.0f && t1 <= t_max) return t1;
-  return kNoHit;
-}
-
-// intersect_plane without the sign check.
-float reference_plane(const Ray& ray, const BlobPlane& p, float t_max) {
-  const float denom = dot(p.normal, ray.dir);
-  if (denom == 0.0f) return kNoHit;
-  const float t = (p.offset - dot(p.normal, ray.origin)) / denom;
-  if (t > 0.0f && t <= t_max) return t;
   return kNoHit;
 }
 
@@ -82,25 +72,6 @@ TEST(KernelShortcut, SphereAnswersAreTheFullComputationsBitForBit) {
   EXPECT_GT(behind_outside, 50000u);
   EXPECT_GT(hits, 10000u);
   EXPECT_GT(any_hit_skips, 1000u);
-}
-
-TEST(KernelShortcut, PlaneAnswersAreTheFullComputationsBitForBit) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<float> coord(-20.0f, 20.0f), reach(0.0f, 50.0f);
-  uint64_t sign_decided = 0;
-  for (int i = 0; i < 200000; ++i) {
-    const Vec3 n = random_unit(rng);
-    const BlobPlane p{n, coord(rng), 0, {0, 0, 0}};
-    Ray ray{{coord(rng), coord(rng), coord(rng)}, random_unit(rng)};
-    if (i % 5 == 0) ray.origin = ray.origin - n * (dot(n, ray.origin) - p.offset);  // on the plane, or nearly
-    if (i % 7 == 0) ray.dir = normalize(ray.dir - n * dot(n, ray.dir));             // parallel, or nearly
-    const float t_max = i % 3 == 0 ? kNoHit : reach(rng);
-    EXPECT_EQ(float_bits(intersect_plane(ray, p, t_max)), float_bits(reference_plane(ray, p, t_max))) << "case " << i;
-    const float denom = dot(p.normal, ray.dir);
-    const float num = p.offset - dot(p.normal, ray.origin);
-    if (denom != 0.0f && (num > 0.0f) != (denom > 0.0f)) ++sign_decided;
-  }
-  EXPECT_GT(sign_decided, 50000u);
 }
 
 }  // namespace

@@ -84,16 +84,12 @@ inline bool sphere_occludes(const Ray& ray, const BlobSphere& s, float t_max) {
 }
 
 // Ray/plane. A ray parallel to the plane (d.n == 0) never hits it, even when it lies in it.
-// The division is skipped when the signs decide: a quotient of operands of opposite signs, or
-// of a zero numerator, is <= 0 (IEEE: the sign of a quotient is the exclusive or of the
-// operands' signs), so it is no t > 0, exactly as the full computation finds. A secondary
-// ray leaving a plane's side (every shadow ray away from the floor) ends here.
+// (A sign test before the division, which should skip it exactly when t <= 0, gave no
+// measurable gain natively and changed the ppc64 build's images at scales 1e-4 and 1e-2: left out.)
 inline float intersect_plane(const Ray& ray, const BlobPlane& p, float t_max) {
   const float denom = dot(p.normal, ray.dir);
   if (denom == 0.0f) return kNoHit;
-  const float num = p.offset - dot(p.normal, ray.origin);
-  if ((num > 0.0f) != (denom > 0.0f)) return kNoHit;
-  const float t = num / denom;
+  const float t = (p.offset - dot(p.normal, ray.origin)) / denom;
   if (t > 0.0f && t <= t_max) return t;
   return kNoHit;
 }

@@ -12,9 +12,6 @@
 #include "tracer/shared/ray.h"
 #include "tracer/shared/scene_view.h"
 #include "tracer/shared/triangle.h"
-// After scene_view.h: on the PPE float4.h brings <spu2vmx.h>, whose channel macros must not
-// precede spe_runtime's own channel functions (mfc_dma.h, through the software cache).
-#include "tracer/shared/float4.h"
 
 namespace cellrt::tracer {
 
@@ -144,7 +141,7 @@ __attribute__((noinline)) inline Hit nearest_hit_brute(const SceneView& s, const
 // Ray against the box of the tree (slab test, far distance widened as in PBRT by
 // 1 + 2 gamma(3)), given the ray's reciprocal direction (0 on an axis the ray is parallel to,
 // |d| < kParallelEpsilon, as kd_walk forms it). Returns false when the ray misses it.
-inline bool clip_to_scene_box(const BlobHeader& h, const float (&org)[3], const float (&inv_dir)[4], float* t_min,
+inline bool clip_to_scene_box(const BlobHeader& h, const float (&org)[3], const float (&inv_dir)[3], float* t_min,
                               float* t_max) {
   float t0 = 0.0f, t1 = kNoHit;
   constexpr float kWiden = 1.0f + 2.0f * (3.0f * 5.96046448e-08f) / (1.0f - 3.0f * 5.96046448e-08f);
@@ -197,11 +194,8 @@ inline void kd_walk(const SceneView& s, const Ray& ray, float best_t, TraceWork*
   ++w->box_tests;
   const float dir[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
   const float org[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
-  // The three reciprocals by one 4-wide division (the same IEEE quotients as three scalar
-  // ones, at about the cost of one: they start every walk).
-  float inv_dir[4];
-  (Float4::splat(1.0f) / Float4::make(dir[0], dir[1], dir[2], 1.0f)).store(inv_dir);
-  for (int a = 0; a < 3; ++a) inv_dir[a] = abs_f(dir[a]) < kParallelEpsilon ? 0.0f : inv_dir[a];
+  float inv_dir[3];
+  for (int a = 0; a < 3; ++a) inv_dir[a] = abs_f(dir[a]) < kParallelEpsilon ? 0.0f : 1.0f / dir[a];
   float t_min, t_max;
   if (!clip_to_scene_box(*s.header, org, inv_dir, &t_min, &t_max)) return;
 
