@@ -43,17 +43,29 @@ inline bool better_hit(float t, uint32_t kind, uint32_t index, const Hit& best) 
 // point, r^2 - |f - (f.d) d|^2 with f = o - c, and the stable roots q = -(b + sign(b) sqrt),
 // t0 = c/q, t1 = q/a (a = 1 for a unit direction). Returns the nearest root in (0, t_max],
 // or kNoHit.
-inline float intersect_sphere(const Ray& ray, const BlobSphere& s, float t_max) {
+//
+// Early out, before the discriminant's square root and the division, for a sphere behind an
+// origin outside it (c > 0 and b >= 0: the common case for a secondary ray and the sphere it
+// leaves). It is exact for the computed values, not only in exact arithmetic: b >= 0 makes
+// q = -(b + root) <= 0, so t1 = q is no root in (0, t_max] and neither is t0 = c/q (c > 0
+// over q < 0; q == 0 is no hit anyway). So the answer is the full computation's, bit for bit.
+//
+// `any_hit`: the caller only asks whether some root lies in (0, t_max] (a shadow ray, which
+// any hit ends). It gets q itself when q is one: such a root exists then whatever c/q is, so
+// the division is skipped, and whether the answer is kNoHit is the full computation's.
+inline float intersect_sphere(const Ray& ray, const BlobSphere& s, float t_max, bool any_hit = false) {
   const Vec3 f = ray.origin - s.center;
   const float b = dot(f, ray.dir);           // half the textbook b
-  const Vec3 l = f - ray.dir * b;            // closest point relative to the centre
   const float r2 = s.radius * s.radius;
+  const float c = dot(f, f) - r2;
+  if (c > 0.0f && b >= 0.0f) return kNoHit;  // behind an outside origin (see above)
+  const Vec3 l = f - ray.dir * b;            // closest point relative to the centre
   const float disc = r2 - dot(l, l);
   if (disc < 0.0f) return kNoHit;
-  const float c = dot(f, f) - r2;
   const float root = __builtin_sqrtf(disc);
   const float q = b >= 0.0f ? -(b + root) : -(b - root);
   if (q == 0.0f) return kNoHit;              // origin on the surface, tangent: t = 0 only
+  if (any_hit && q > 0.0f && q <= t_max) return q;  // a root in range, not always the nearest (below)
   float t0 = c / q;
   float t1 = q;
   if (t0 > t1) {
@@ -66,7 +78,14 @@ inline float intersect_sphere(const Ray& ray, const BlobSphere& s, float t_max) 
   return kNoHit;
 }
 
+// intersect_sphere(ray, s, t_max) != kNoHit, for any-hit (shadow) queries.
+inline bool sphere_occludes(const Ray& ray, const BlobSphere& s, float t_max) {
+  return intersect_sphere(ray, s, t_max, true) != kNoHit;
+}
+
 // Ray/plane. A ray parallel to the plane (d.n == 0) never hits it, even when it lies in it.
+// (A sign test before the division, which should skip it exactly when t <= 0, gave no
+// measurable gain natively and changed the ppc64 build's images at scales 1e-4 and 1e-2: left out.)
 inline float intersect_plane(const Ray& ray, const BlobPlane& p, float t_max) {
   const float denom = dot(p.normal, ray.dir);
   if (denom == 0.0f) return kNoHit;

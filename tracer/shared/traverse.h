@@ -50,6 +50,22 @@ constexpr float kParallelEpsilon = 1e-30f;
 // answer: traversal continues until the next node starts beyond the best hit found.
 constexpr float kLeafTMaxWiden = 1.0f / 1024.0f;
 
+// Element i of a blob section, by a plain load from `local` (the section's LS copy, hoisted
+// out of the loops by the caller: BlobArray::local()) or, when that is null, through the
+// software cache. Hoisted, the walk's loads do not re-read the view after every cache call.
+template <typename T>
+inline T blob_at(const T* local, const BlobArray<T>& a, uint32_t i) {
+  return local != nullptr ? local[i] : a[i];
+}
+// The same for a large element, by reference: the LS copy in place, or `*spare` filled from
+// the cache (by value, a 32-byte sphere was copied to the stack and read back per test).
+template <typename T>
+inline const T& blob_ref(const T* local, const BlobArray<T>& a, uint32_t i, T* spare) {
+  if (local != nullptr) return local[i];
+  *spare = a[i];
+  return *spare;
+}
+
 inline void test_planes(const SceneView& s, const Ray& ray, Hit* best, TraceWork* w) {
   for (uint32_t i = 0; i < s.plane_count; ++i) {
     ++w->plane_tests;
@@ -61,12 +77,13 @@ inline void test_planes(const SceneView& s, const Ray& ray, Hit* best, TraceWork
 // One primitive of the tree's numbering (spheres, then triangles): its t in (0, t_max] or
 // kNoHit, and its hit kind and index within its own section.
 inline float intersect_tree_prim(const SceneView& s, const Ray& ray, const TriangleRay& tr, uint32_t prim,
-                                 float t_max, uint32_t* kind, uint32_t* index, TraceWork* w) {
+                                 float t_max, uint32_t* kind, uint32_t* index, TraceWork* w, bool any_hit = false) {
   if (kd_prim_is_sphere(prim, s.sphere_count)) {
     ++w->sphere_tests;
     *kind = kHitSphere;
     *index = prim;
-    const float t = intersect_sphere(ray, s.spheres[prim], t_max);
+    BlobSphere spare;  // a sphere read through the cache
+    const float t = intersect_sphere(ray, blob_ref(s.spheres.local(), s.spheres, prim, &spare), t_max, any_hit);
     if (t != kNoHit) ++w->sphere_hits;
     return t;
   }
@@ -107,13 +124,17 @@ __attribute__((noinline)) inline Hit nearest_hit_brute(const SceneView& s, const
   Hit best;
   test_planes(s, ray, &best, w);
   test_triangles_brute(s, ray, &best, w);
+  const BlobSphere* const local_spheres = s.spheres.local();
+  BlobSphere spare;  // a sphere read through the cache
+  uint64_t sphere_hits = 0;
   for (uint32_t i = 0; i < s.sphere_count; ++i) {
-    ++w->sphere_tests;
-    const float t = intersect_sphere(ray, s.spheres[i], best.t);
+    const float t = intersect_sphere(ray, blob_ref(local_spheres, s.spheres, i, &spare), best.t);
     if (t == kNoHit) continue;
-    ++w->sphere_hits;
+    ++sphere_hits;
     if (better_hit(t, kHitSphere, i, best)) best = Hit{t, kHitSphere, i};
   }
+  w->sphere_tests += s.sphere_count;
+  w->sphere_hits += sphere_hits;
   return best;
 }
 
@@ -180,20 +201,25 @@ inline void kd_walk(const SceneView& s, const Ray& ray, float best_t, TraceWork*
 
   // One spare entry: the far child's entry is stored before the walk knows it is needed.
   KdStackEntry stack[kKdStackSize + 1];
+  const KdNode* const local_nodes = s.nodes.local();
   uint32_t top = 0;
   uint32_t node_index = 0;
   uint64_t node_steps = 0, leaf_visits = 0, stack_pops = 0;
+  // Everything left starts beyond the best hit (the stack is near to far): checked at the
+  // root and after each pop only, since an interior step changes neither t_min nor best_t.
+  if (t_min > best_t) return;
   for (;;) {
-    if (t_min > best_t) break;  // everything left starts beyond the best hit (the stack is near to far)
-    const KdNode node = s.nodes[node_index];
-    if (!kd_is_leaf(node)) {
+    const KdNode node = blob_at(local_nodes, s.nodes, node_index);
+    if (__builtin_expect(!kd_is_leaf(node), 1)) {  // interior steps outnumber leaves
       ++node_steps;
       const uint32_t axis = kd_axis(node);
       const float split = kd_split(node);
       const uint32_t below = node_index + 1;
       const uint32_t above = kd_above_child(node);
       const float o = org[axis];
-      if (inv_dir[axis] == 0.0f) {
+      // The hints lay the rare paths out of line: on the SPU a taken branch without a hint
+      // costs an 18-cycle refill, and this test used to put one on every interior step.
+      if (__builtin_expect(inv_dir[axis] == 0.0f, 0)) {
         // Parallel to the split plane: only the side holding the origin, both if on it.
         if (o < split) {
           node_index = below;
@@ -216,7 +242,7 @@ inline void kd_walk(const SceneView& s, const Ray& ray, float best_t, TraceWork*
       const bool first_only = t_plane > t_max || t_plane <= 0.0f;
       const bool second_only = !first_only && t_plane < t_min;
       const bool both = !first_only && !second_only;
-      if (both && top == kKdStackSize) {
+      if (__builtin_expect(both && top == kKdStackSize, 0)) {
         ++w->stack_overflows;
         break;
       }
@@ -234,10 +260,19 @@ inline void kd_walk(const SceneView& s, const Ray& ray, float best_t, TraceWork*
     node_index = stack[top].node;
     t_min = stack[top].t_min;
     t_max = stack[top].t_max;
+    if (t_min > best_t) break;
   }
   w->node_steps += node_steps;
   w->leaf_visits += leaf_visits;
   w->stack_pops += stack_pops;
+}
+
+// The primitive counts of a query's leaves, gathered in a local TraceWork, added to *w.
+inline void add_leaf_work(TraceWork* w, const TraceWork& leaf) {
+  w->sphere_tests += leaf.sphere_tests;
+  w->sphere_hits += leaf.sphere_hits;
+  w->triangle_tests += leaf.triangle_tests;
+  w->triangle_hits += leaf.triangle_hits;
 }
 
 // The queries are out of line: shading calls them at several sites, and inlined there they
@@ -246,16 +281,22 @@ __attribute__((noinline)) inline Hit nearest_hit_kdtree(const SceneView& s, cons
   Hit best;
   test_planes(s, ray, &best, w);
   const TriangleRay tr = s.triangle_count != 0 ? triangle_ray(ray) : TriangleRay{};
+  const uint32_t* const local_indices = s.indices.local();
+  // The leaves' counts in a local, added to *w once: inlined, they stay in registers (a
+  // 64-bit read-modify-write through *w per test costs the SPU a dozen cycles).
+  TraceWork leaf_work;
   kd_walk(s, ray, best.t, w, [&](uint32_t first, uint32_t count, float leaf_t_max) -> float {
     const float limit = leaf_t_max + leaf_t_max * kLeafTMaxWiden;
     for (uint32_t k = 0; k < count; ++k) {
       uint32_t kind, i;
-      const float t = intersect_tree_prim(s, ray, tr, s.indices[first + k], best.t, &kind, &i, w);
+      const float t = intersect_tree_prim(s, ray, tr, blob_at(local_indices, s.indices, first + k), best.t, &kind, &i,
+                                          &leaf_work);
       if (t == kNoHit) continue;
       if (t <= limit && better_hit(t, kind, i, best)) best = Hit{t, kind, i};
     }
     return best.t;
   });
+  add_leaf_work(w, leaf_work);
   return best;
 }
 
@@ -266,13 +307,16 @@ __attribute__((noinline)) inline bool occluded_brute(const SceneView& s, const R
     if (intersect_plane(ray, s.planes[i], t_max) != kNoHit) return true;
   }
   if (occluded_triangles_brute(s, ray, t_max, w)) return true;
+  const BlobSphere* const local_spheres = s.spheres.local();
+  BlobSphere spare;  // a sphere read through the cache
   for (uint32_t i = 0; i < s.sphere_count; ++i) {
-    ++w->sphere_tests;
-    if (intersect_sphere(ray, s.spheres[i], t_max) != kNoHit) {
+    if (sphere_occludes(ray, blob_ref(local_spheres, s.spheres, i, &spare), t_max)) {
+      w->sphere_tests += i + 1u;
       ++w->sphere_hits;
       return true;
     }
   }
+  w->sphere_tests += s.sphere_count;
   return false;
 }
 
@@ -283,16 +327,22 @@ __attribute__((noinline)) inline bool occluded_kdtree(const SceneView& s, const 
   }
   bool found = false;
   const TriangleRay tr = s.triangle_count != 0 ? triangle_ray(ray) : TriangleRay{};
+  const uint32_t* const local_indices = s.indices.local();
+  TraceWork leaf_work;
   kd_walk(s, ray, t_max, w, [&](uint32_t first, uint32_t count, float) -> float {
     for (uint32_t k = 0; k < count; ++k) {
+      // The one intersect_tree_prim, asked for any hit: a second copy of the primitive tests
+      // would cost the race-checked build's image kilobytes the scene needs in LS.
       uint32_t kind, i;
-      if (intersect_tree_prim(s, ray, tr, s.indices[first + k], t_max, &kind, &i, w) != kNoHit) {
+      if (intersect_tree_prim(s, ray, tr, blob_at(local_indices, s.indices, first + k), t_max, &kind, &i, &leaf_work,
+                              true) != kNoHit) {
         found = true;
         return -1.0f;
       }
     }
     return t_max;
   });
+  add_leaf_work(w, leaf_work);
   return found;
 }
 
