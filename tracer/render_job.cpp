@@ -226,6 +226,27 @@ RenderResult render_on_machine(const Scene& scene, const RenderOptions& opt) {
     build_options.max_tree_bytes = opt.config.memory_bytes > rest ? opt.config.memory_bytes - rest : 1;
   }
   SceneBlob blob = build_scene_blob(scene, accel == kAccelKdTree, &tree, build_options);
+  if (accel == kAccelKdTree && opt.fit_tree_to_ls && opt.ppe_ls_check && opt.force_cache_ls_bytes == 0 &&
+      blob.size() > budget && !tree.nodes.empty()) {
+    // The rest of the blob does not depend on the tree; the slack covers two sections' 128-byte
+    // alignment. A tree the budget cannot hold at all is not tried.
+    const uint64_t rest = scene_blob_min_bytes(scene, false) + 256;
+    const uint64_t least_tree = scene_blob_min_bytes(scene, true) - scene_blob_min_bytes(scene, false);
+    if (budget > rest && budget - rest >= least_tree) {
+      KdBuildOptions fit = build_options;
+      fit.max_tree_bytes = std::min<uint64_t>(build_options.max_tree_bytes, budget - rest);
+      KdTree fitted;
+      SceneBlob fitted_blob = build_scene_blob(scene, true, &fitted, fit);
+      const double unfitted_cost = kdtree_stats(tree).sah_cost;
+      if (fitted_blob.size() <= budget && kdtree_stats(fitted).sah_cost <= kLsFitMaxSahRatio * unfitted_cost) {
+        result.tree_fitted_to_ls = true;
+        result.unfitted_tree_bytes = tree.bytes();
+        result.unfitted_sah_cost = unfitted_cost;
+        tree = std::move(fitted);
+        blob = std::move(fitted_blob);
+      }
+    }
+  }
   result.build_seconds = seconds_since(t_build);
   result.blob_bytes = blob.size();
   result.kd_nodes = static_cast<uint32_t>(tree.nodes.size());

@@ -72,6 +72,11 @@ struct RenderOptions {
   // when the whole blob would fit (tests and benches compare the two); 0: the render job
   // decides (the whole blob in LS when it fits, else the cache in all the LS left).
   uint32_t force_cache_ls_bytes = 0;
+  // When the KD-tree SAH would build does not fit the LS beside the rest of the blob, build one
+  // that does (KdBuildOptions::max_tree_bytes) and keep it if its SAH cost is at most
+  // kLsFitMaxSahRatio times the unfitted tree's: the whole blob in LS instead of the software
+  // cache. Tests and benches turn it off to compare.
+  bool fit_tree_to_ls = true;
   // Apply the scene analysis's skips (tracer/scene_analysis.h): reflection limit 0 without
   // reflective materials, brute force for a few spheres. Tests turn it off to compare.
   bool skip_analysis = true;
@@ -109,6 +114,11 @@ struct RenderResult {
   // sets (4 ways of 128-byte lines each); the cache counts are in `total` / `counters`.
   uint32_t cache_ls_bytes = 0;
   uint32_t cache_sets = 0;
+  // The tree in the blob was built to fit the LS (RenderOptions::fit_tree_to_ls); then the
+  // bytes and SAH cost of the tree the SAH alone would have built, which did not fit.
+  bool tree_fitted_to_ls = false;
+  uint64_t unfitted_tree_bytes = 0;
+  double unfitted_sah_cost = 0;
   SceneAnalysis analysis;  // what was skipped (the depth and acceleration the SPUs used)
   double build_seconds = 0;  // PPE-side KD-tree + blob build (host time)
   double run_seconds = 0;    // host wall time of Machine::run
@@ -116,6 +126,12 @@ struct RenderResult {
                                // one SPE on the threads backend, the render's own cost,
                                // independent of other load on the machine
 };
+
+// A KD-tree built to fit the LS replaces the SAH's own tree when its SAH cost is at most this
+// many times the SAH tree's: a walk through the software cache measured about 2.3x the whole-
+// LS walk on the 1,000-sphere scene (docs/tracer.md, "A tree built to fit the LS"), so a fitted
+// tree up to twice as costly still wins.
+constexpr double kLsFitMaxSahRatio = 2.0;
 
 // Throws cellrt::Error for bad options (image size, SPE count), a scene that does not fit an
 // SPE's local store, or any fault of the run.

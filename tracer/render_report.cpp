@@ -47,7 +47,12 @@ std::string render_summary(const RenderResult& r, const RenderOptions& opt, doub
     std::snprintf(line, sizeof line, "KD-tree build: %.3f s; %u empty leaves, %.2f spheres per leaf, SAH cost %.1f\n",
                   k.build_seconds, k.empty_leaves, k.mean_leaf_spheres, k.sah_cost);
     out += line;
-    if (k.budget_leaves != 0) {
+    if (r.tree_fitted_to_ls) {
+      std::snprintf(line, sizeof line,
+                    "KD-tree build: fitted to the LS, %u nodes left unsplit (the SAH's own tree: %llu bytes, SAH cost %.1f)\n",
+                    k.budget_leaves, static_cast<unsigned long long>(r.unfitted_tree_bytes), r.unfitted_sah_cost);
+      out += line;
+    } else if (k.budget_leaves != 0) {
       std::snprintf(line, sizeof line, "KD-tree build: %u nodes left unsplit to fit the tree into main memory\n",
                     k.budget_leaves);
       out += line;

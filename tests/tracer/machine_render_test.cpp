@@ -146,13 +146,17 @@ TEST(MachineRender, BadOptionsAndTooLargeScenesFailClearly) {
 }
 
 TEST(MachineRender, TheThesisRandomSceneAt1500SpheresRendersThroughTheSoftwareCache) {
-  // The thesis's random scene, denser: 1,500 spheres' default tree (280 KB; the 1,001-sphere
-  // one, 125 KB with the measured KD constants, now fits the LS) is too big for the LS: the blob
+  // The thesis's random scene, denser: 1,500 spheres' default tree (232 KB) is too big for the
+  // LS: the blob
   // stays in main memory, the SPUs read it through their software cache (no depth-limited
   // rebuilds any more), and the image is still exactly brute force's, whose 48 KB blob fits and
   // is DMAed whole.
+  // (The render job would build this scene a tree that fits the LS, next test: not here.)
   const Scene scene = builtin_scene("random:n=1500,lights=1");
-  const RenderResult kd = render_on_machine(scene, small(host::Backend::kThreads, 2, kAccelKdTree, 24, 18, 2));
+  RenderOptions cached = small(host::Backend::kThreads, 2, kAccelKdTree, 24, 18, 2);
+  cached.fit_tree_to_ls = false;
+  const RenderResult kd = render_on_machine(scene, cached);
+  EXPECT_FALSE(kd.tree_fitted_to_ls);
   EXPECT_GT(kd.blob_bytes, kd.ls_blob_budget);
   EXPECT_GT(kd.cache_ls_bytes, 0u);
   EXPECT_GT(kd.total.cache_misses, 0u);
@@ -164,6 +168,42 @@ TEST(MachineRender, TheThesisRandomSceneAt1500SpheresRendersThroughTheSoftwareCa
   // The full tree keeps its benefit: far fewer sphere tests than brute force.
   EXPECT_GT(kd.kd_nodes, 1000u);
   EXPECT_LT(kd.total.sphere_tests * 5, brute.total.sphere_tests);
+}
+
+// The same scene with the render job's default: the SAH's tree does not fit the LS, so a tree
+// built to fit it (KdBuildOptions::max_tree_bytes) replaces it, its SAH cost within
+// kLsFitMaxSahRatio of the unfitted one's: the whole blob in LS, no cache, the same image, in
+// fewer simulated cycles than the cached walk of the bigger tree.
+TEST(MachineRender, ATreeBuiltToFitTheLsReplacesTheSoftwareCacheWhenItCostsLittle) {
+  const Scene scene = builtin_scene("random:n=1500,lights=1");
+  for (host::Backend b : backends()) {
+    RenderOptions o = small(b, 2, kAccelKdTree, 24, 18, 2);
+    const RenderResult fitted = render_on_machine(scene, o);
+    o.fit_tree_to_ls = false;
+    const RenderResult cached = render_on_machine(scene, o);
+    ASSERT_TRUE(fitted.tree_fitted_to_ls);
+    EXPECT_EQ(fitted.cache_ls_bytes, 0u);
+    EXPECT_LE(fitted.blob_bytes, fitted.ls_blob_budget);
+    EXPECT_EQ(fitted.total.cache_hits + fitted.total.cache_misses, 0u);
+    EXPECT_GT(cached.cache_ls_bytes, 0u);
+    EXPECT_LT(fitted.blob_bytes, cached.blob_bytes);
+    EXPECT_DOUBLE_EQ(fitted.unfitted_sah_cost, cached.kd_stats.sah_cost);
+    EXPECT_LE(fitted.kd_stats.sah_cost, kLsFitMaxSahRatio * cached.kd_stats.sah_cost);
+    EXPECT_LT(fitted.kd_nodes, cached.kd_nodes);
+    EXPECT_EQ(fitted.image.rgb, cached.image.rgb);
+    if (b == host::Backend::kSim) {
+      EXPECT_LT(fitted.stats.total_cycles, cached.stats.total_cycles);
+    }
+  }
+}
+
+// A scene whose fitted tree would cost more than kLsFitMaxSahRatio times the SAH's keeps the
+// SAH's tree and the software cache.
+TEST(MachineRender, ATreeFittedToTheLsAtTooHighACostIsNotUsed) {
+  const RenderResult r =
+      render_on_machine(builtin_scene("random:n=3000,lights=1"), small(host::Backend::kThreads, 1, kAccelKdTree, 8, 6, 1));
+  EXPECT_FALSE(r.tree_fitted_to_ls);
+  EXPECT_GT(r.cache_ls_bytes, 0u);
 }
 
 TEST(MachineRender, TheSpuProgramStopsClearlyWhenTheSceneDoesNotFitItsLocalStore) {
