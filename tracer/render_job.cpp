@@ -244,6 +244,8 @@ RenderResult render_on_machine(const Scene& scene, const RenderOptions& opt) {
         result.unfitted_sah_cost = unfitted_cost;
         tree = std::move(fitted);
         blob = std::move(fitted_blob);
+      } else if (fitted_blob.size() <= budget) {
+        result.refused_fitted_sah_cost = kdtree_stats(fitted).sah_cost;
       }
     }
   }

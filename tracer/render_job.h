@@ -119,6 +119,9 @@ struct RenderResult {
   bool tree_fitted_to_ls = false;
   uint64_t unfitted_tree_bytes = 0;
   double unfitted_sah_cost = 0;
+  // A tree was built to fit the LS but its SAH cost was above kLsFitMaxSahRatio times the SAH
+  // tree's, so the SAH tree stayed (and the cache): that cost; else 0.
+  double refused_fitted_sah_cost = 0;
   SceneAnalysis analysis;  // what was skipped (the depth and acceleration the SPUs used)
   double build_seconds = 0;  // PPE-side KD-tree + blob build (host time)
   double run_seconds = 0;    // host wall time of Machine::run

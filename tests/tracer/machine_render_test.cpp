@@ -174,13 +174,24 @@ TEST(MachineRender, TheThesisRandomSceneAt1500SpheresRendersThroughTheSoftwareCa
 // built to fit it (KdBuildOptions::max_tree_bytes) replaces it, its SAH cost within
 // kLsFitMaxSahRatio of the unfitted one's: the whole blob in LS, no cache, the same image, in
 // fewer simulated cycles than the cached walk of the bigger tree.
+// The scene: the smallest of a series whose SAH tree just exceeds the LS room, which depends on
+// the build's image (the sanitizer builds' are larger).
 TEST(MachineRender, ATreeBuiltToFitTheLsReplacesTheSoftwareCacheWhenItCostsLittle) {
-  const Scene scene = builtin_scene("random:n=1500,lights=1");
   for (host::Backend b : backends()) {
     RenderOptions o = small(b, 2, kAccelKdTree, 24, 18, 2);
+    Scene scene;
+    for (int n : {125, 250, 500, 1000, 1500}) {
+      scene = builtin_scene("random:n=" + std::to_string(n) + ",lights=1");
+      RenderOptions probe = o;
+      probe.fit_tree_to_ls = false;
+      probe.width = probe.height = 1;
+      const RenderResult r = render_on_machine(scene, probe);
+      if (r.blob_bytes > r.ls_blob_budget) break;
+    }
     const RenderResult fitted = render_on_machine(scene, o);
     o.fit_tree_to_ls = false;
     const RenderResult cached = render_on_machine(scene, o);
+    SCOPED_TRACE(scene.name);
     ASSERT_TRUE(fitted.tree_fitted_to_ls);
     EXPECT_EQ(fitted.cache_ls_bytes, 0u);
     EXPECT_LE(fitted.blob_bytes, fitted.ls_blob_budget);
@@ -200,10 +211,13 @@ TEST(MachineRender, ATreeBuiltToFitTheLsReplacesTheSoftwareCacheWhenItCostsLittl
 // A scene whose fitted tree would cost more than kLsFitMaxSahRatio times the SAH's keeps the
 // SAH's tree and the software cache.
 TEST(MachineRender, ATreeFittedToTheLsAtTooHighACostIsNotUsed) {
-  const RenderResult r =
-      render_on_machine(builtin_scene("random:n=3000,lights=1"), small(host::Backend::kThreads, 1, kAccelKdTree, 8, 6, 1));
+  const Scene scene = builtin_scene("random:n=3000,lights=1");
+  const RenderResult r = render_on_machine(scene, small(host::Backend::kThreads, 1, kAccelKdTree, 8, 6, 1));
+  if (scene_blob_min_bytes(scene, true) + 256 > r.ls_blob_budget)
+    GTEST_SKIP() << "this build's LS room (" << r.ls_blob_budget << " B) cannot hold the spheres and a least tree";
   EXPECT_FALSE(r.tree_fitted_to_ls);
   EXPECT_GT(r.cache_ls_bytes, 0u);
+  EXPECT_GT(r.refused_fitted_sah_cost, kLsFitMaxSahRatio * r.kd_stats.sah_cost);
 }
 
 TEST(MachineRender, TheSpuProgramStopsClearlyWhenTheSceneDoesNotFitItsLocalStore) {
