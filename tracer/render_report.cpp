@@ -52,14 +52,18 @@ std::string render_summary(const RenderResult& r, const RenderOptions& opt, doub
                     "KD-tree build: fitted to the LS, %u nodes left unsplit (the SAH's own tree: %llu bytes, SAH cost %.1f)\n",
                     k.budget_leaves, static_cast<unsigned long long>(r.unfitted_tree_bytes), r.unfitted_sah_cost);
       out += line;
-    } else if (r.refused_fitted_sah_cost != 0) {
-      std::snprintf(line, sizeof line, "KD-tree build: a tree fitted to the LS would have SAH cost %.1f (over %.0fx): not used\n",
-                    r.refused_fitted_sah_cost, kLsFitMaxSahRatio);
-      out += line;
-    } else if (k.budget_leaves != 0) {
-      std::snprintf(line, sizeof line, "KD-tree build: %u nodes left unsplit to fit the tree into main memory\n",
-                    k.budget_leaves);
-      out += line;
+    } else {
+      if (k.budget_leaves != 0) {
+        std::snprintf(line, sizeof line, "KD-tree build: %u nodes left unsplit to fit the tree into main memory\n",
+                      k.budget_leaves);
+        out += line;
+      }
+      if (r.refused_fitted_sah_cost != 0) {
+        std::snprintf(line, sizeof line,
+                      "KD-tree build: a tree fitted to the LS would have SAH cost %.1f (over %.0fx): not used\n",
+                      r.refused_fitted_sah_cost, kLsFitMaxSahRatio);
+        out += line;
+      }
     }
   }
   out += scene_access_line(r, opt);
