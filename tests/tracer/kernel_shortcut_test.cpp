@@ -45,7 +45,7 @@ Vec3 random_unit(std::mt19937& rng) {
 TEST(KernelShortcut, SphereAnswersAreTheFullComputationsBitForBit) {
   std::mt19937 rng(12);
   std::uniform_real_distribution<float> coord(-10.0f, 10.0f), radius(0.01f, 3.0f), reach(0.0f, 30.0f);
-  uint64_t behind_outside = 0, hits = 0, any_hit_skips = 0;
+  uint64_t behind_outside = 0, hits = 0;
   for (int i = 0; i < 200000; ++i) {
     const BlobSphere s{{coord(rng), coord(rng), coord(rng)}, radius(rng), 0, {0, 0, 0}};
     Ray ray;
@@ -65,13 +65,10 @@ TEST(KernelShortcut, SphereAnswersAreTheFullComputationsBitForBit) {
     const Vec3 f = ray.origin - s.center;
     if (dot(f, f) - s.radius * s.radius > 0.0f && dot(f, ray.dir) >= 0.0f) ++behind_outside;
     if (want != kNoHit) ++hits;
-    const float any = intersect_sphere(ray, s, t_max, true);
-    if (any != kNoHit && any != want) ++any_hit_skips;  // q returned, not the nearest root
   }
   // The shortcuts were taken often: the comparison covered them.
   EXPECT_GT(behind_outside, 50000u);
   EXPECT_GT(hits, 10000u);
-  EXPECT_GT(any_hit_skips, 1000u);
 }
 
 }  // namespace

@@ -45,10 +45,12 @@ TEST(RenderTiming, ComputeIsThePassEstimateAndTheProfileHoldsAllOfIt) {
     // Same program, same rows, same code: the same estimate without the simulator.
     EXPECT_EQ(thr.stats.spes[k].estimated_cycles, s.estimated_cycles) << "SPE " << k;
   }
-  // The busiest function of a KD-tree render is the tree walk.
+  // The busiest function of a KD-tree render is the tree walk (kd_walk, inlined into the
+  // queries occluded_kdtree / nearest_hit_kdtree).
   const auto functions = sim.stats.spes[0].profile.by_function();
   ASSERT_FALSE(functions.empty());
-  EXPECT_NE(functions[0].function.find("kd_walk"), std::string::npos) << functions[0].function;
+  const std::string& busiest = functions[0].function;
+  EXPECT_TRUE(busiest.find("kd_walk") != std::string::npos || busiest.find("_kdtree(") != std::string::npos) << busiest;
   EXPECT_NE(sim.stats.spu_profile_report(5).find("traverse.h:"), std::string::npos);
 }
 

@@ -49,11 +49,7 @@ inline bool better_hit(float t, uint32_t kind, uint32_t index, const Hit& best) 
 // leaves). It is exact for the computed values, not only in exact arithmetic: b >= 0 makes
 // q = -(b + root) <= 0, so t1 = q is no root in (0, t_max] and neither is t0 = c/q (c > 0
 // over q < 0; q == 0 is no hit anyway). So the answer is the full computation's, bit for bit.
-//
-// `any_hit`: the caller only asks whether some root lies in (0, t_max] (a shadow ray, which
-// any hit ends). It gets q itself when q is one: such a root exists then whatever c/q is, so
-// the division is skipped, and whether the answer is kNoHit is the full computation's.
-inline float intersect_sphere(const Ray& ray, const BlobSphere& s, float t_max, bool any_hit = false) {
+inline float intersect_sphere(const Ray& ray, const BlobSphere& s, float t_max) {
   const Vec3 f = ray.origin - s.center;
   const float b = dot(f, ray.dir);           // half the textbook b
   const float r2 = s.radius * s.radius;
@@ -65,7 +61,6 @@ inline float intersect_sphere(const Ray& ray, const BlobSphere& s, float t_max, 
   const float root = __builtin_sqrtf(disc);
   const float q = b >= 0.0f ? -(b + root) : -(b - root);
   if (q == 0.0f) return kNoHit;              // origin on the surface, tangent: t = 0 only
-  if (any_hit && q > 0.0f && q <= t_max) return q;  // a root in range, not always the nearest (below)
   float t0 = c / q;
   float t1 = q;
   if (t0 > t1) {
@@ -78,9 +73,25 @@ inline float intersect_sphere(const Ray& ray, const BlobSphere& s, float t_max, 
   return kNoHit;
 }
 
-// intersect_sphere(ray, s, t_max) != kNoHit, for any-hit (shadow) queries.
+// intersect_sphere(ray, s, t_max) != kNoHit, for any-hit (shadow) queries, with the same
+// float operations, so the same answer: a root in (0, t_max] exists when q is one (then the
+// division c/q is not needed), else when c/q is one. Which of the two is nearer does not
+// matter here.
 inline bool sphere_occludes(const Ray& ray, const BlobSphere& s, float t_max) {
-  return intersect_sphere(ray, s, t_max, true) != kNoHit;
+  const Vec3 f = ray.origin - s.center;
+  const float b = dot(f, ray.dir);
+  const float r2 = s.radius * s.radius;
+  const float c = dot(f, f) - r2;
+  if (c > 0.0f && b >= 0.0f) return false;
+  const Vec3 l = f - ray.dir * b;
+  const float disc = r2 - dot(l, l);
+  if (disc < 0.0f) return false;
+  const float root = __builtin_sqrtf(disc);
+  const float q = b >= 0.0f ? -(b + root) : -(b - root);
+  if (q == 0.0f) return false;
+  if (q > 0.0f && q <= t_max) return true;
+  const float t0 = c / q;
+  return t0 > 0.0f && t0 <= t_max;
 }
 
 // Ray/plane. A ray parallel to the plane (d.n == 0) never hits it, even when it lies in it.

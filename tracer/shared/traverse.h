@@ -77,13 +77,12 @@ inline void test_planes(const SceneView& s, const Ray& ray, Hit* best, TraceWork
 // One primitive of the tree's numbering (spheres, then triangles): its t in (0, t_max] or
 // kNoHit, and its hit kind and index within its own section.
 inline float intersect_tree_prim(const SceneView& s, const Ray& ray, const TriangleRay& tr, uint32_t prim,
-                                 float t_max, uint32_t* kind, uint32_t* index, TraceWork* w, bool any_hit = false) {
+                                 float t_max, uint32_t* kind, uint32_t* index, TraceWork* w) {
   if (kd_prim_is_sphere(prim, s.sphere_count)) {
     ++w->sphere_tests;
     *kind = kHitSphere;
     *index = prim;
-    BlobSphere spare;  // a sphere read through the cache
-    const float t = intersect_sphere(ray, blob_ref(s.spheres.local(), s.spheres, prim, &spare), t_max, any_hit);
+    const float t = intersect_sphere(ray, s.spheres[prim], t_max);
     if (t != kNoHit) ++w->sphere_hits;
     return t;
   }
@@ -189,7 +188,7 @@ struct KdStackEntry {
 // stored on every step and kept (top advanced) only when both children are visited. The
 // counts are summed in locals and added to *w once.
 template <typename LeafFn>
-inline void kd_walk(const SceneView& s, const Ray& ray, float best_t, TraceWork* w, LeafFn&& leaf) {
+__attribute__((always_inline)) inline void kd_walk(const SceneView& s, const Ray& ray, float best_t, TraceWork* w, LeafFn&& leaf) {
   if (s.node_count == 0) return;
   ++w->box_tests;
   const float dir[3] = {ray.dir.x, ray.dir.y, ray.dir.z};
@@ -267,14 +266,6 @@ inline void kd_walk(const SceneView& s, const Ray& ray, float best_t, TraceWork*
   w->stack_pops += stack_pops;
 }
 
-// The primitive counts of a query's leaves, gathered in a local TraceWork, added to *w.
-inline void add_leaf_work(TraceWork* w, const TraceWork& leaf) {
-  w->sphere_tests += leaf.sphere_tests;
-  w->sphere_hits += leaf.sphere_hits;
-  w->triangle_tests += leaf.triangle_tests;
-  w->triangle_hits += leaf.triangle_hits;
-}
-
 // The queries are out of line: shading calls them at several sites, and inlined there they
 // would multiply the SPU program's image, which shares the LS with the scene.
 __attribute__((noinline)) inline Hit nearest_hit_kdtree(const SceneView& s, const Ray& ray, TraceWork* w) {
@@ -282,21 +273,31 @@ __attribute__((noinline)) inline Hit nearest_hit_kdtree(const SceneView& s, cons
   test_planes(s, ray, &best, w);
   const TriangleRay tr = s.triangle_count != 0 ? triangle_ray(ray) : TriangleRay{};
   const uint32_t* const local_indices = s.indices.local();
-  // The leaves' counts in a local, added to *w once: inlined, they stay in registers (a
-  // 64-bit read-modify-write through *w per test costs the SPU a dozen cycles).
-  TraceWork leaf_work;
+  const BlobSphere* const local_spheres = s.spheres.local();
+  BlobSphere spare;  // a sphere read through the cache
+  // Sphere counts in registers, added to *w once (a store per test costs the walk).
+  uint64_t sphere_tests = 0, sphere_hits = 0;
   kd_walk(s, ray, best.t, w, [&](uint32_t first, uint32_t count, float leaf_t_max) -> float {
     const float limit = leaf_t_max + leaf_t_max * kLeafTMaxWiden;
     for (uint32_t k = 0; k < count; ++k) {
-      uint32_t kind, i;
-      const float t = intersect_tree_prim(s, ray, tr, blob_at(local_indices, s.indices, first + k), best.t, &kind, &i,
-                                          &leaf_work);
-      if (t == kNoHit) continue;
+      const uint32_t prim = blob_at(local_indices, s.indices, first + k);
+      uint32_t kind = kHitSphere, i = prim;
+      float t;
+      if (kd_prim_is_sphere(prim, s.sphere_count)) {
+        ++sphere_tests;
+        t = intersect_sphere(ray, blob_ref(local_spheres, s.spheres, prim, &spare), best.t);
+        if (t == kNoHit) continue;
+        ++sphere_hits;
+      } else {
+        t = intersect_tree_prim(s, ray, tr, prim, best.t, &kind, &i, w);
+        if (t == kNoHit) continue;
+      }
       if (t <= limit && better_hit(t, kind, i, best)) best = Hit{t, kind, i};
     }
     return best.t;
   });
-  add_leaf_work(w, leaf_work);
+  w->sphere_tests += sphere_tests;
+  w->sphere_hits += sphere_hits;
   return best;
 }
 
@@ -328,21 +329,30 @@ __attribute__((noinline)) inline bool occluded_kdtree(const SceneView& s, const 
   bool found = false;
   const TriangleRay tr = s.triangle_count != 0 ? triangle_ray(ray) : TriangleRay{};
   const uint32_t* const local_indices = s.indices.local();
-  TraceWork leaf_work;
+  const BlobSphere* const local_spheres = s.spheres.local();
+  BlobSphere spare;  // a sphere read through the cache
+  uint64_t sphere_tests = 0, sphere_hits = 0;
   kd_walk(s, ray, t_max, w, [&](uint32_t first, uint32_t count, float) -> float {
     for (uint32_t k = 0; k < count; ++k) {
-      // The one intersect_tree_prim, asked for any hit: a second copy of the primitive tests
-      // would cost the race-checked build's image kilobytes the scene needs in LS.
+      const uint32_t prim = blob_at(local_indices, s.indices, first + k);
+      if (kd_prim_is_sphere(prim, s.sphere_count)) {
+        ++sphere_tests;
+        // Any hit: sphere_occludes answers intersect_sphere(...) != kNoHit with fewer operations.
+        if (!sphere_occludes(ray, blob_ref(local_spheres, s.spheres, prim, &spare), t_max)) continue;
+        ++sphere_hits;
+        found = true;
+        return -1.0f;
+      }
       uint32_t kind, i;
-      if (intersect_tree_prim(s, ray, tr, blob_at(local_indices, s.indices, first + k), t_max, &kind, &i, &leaf_work,
-                              true) != kNoHit) {
+      if (intersect_tree_prim(s, ray, tr, prim, t_max, &kind, &i, w) != kNoHit) {
         found = true;
         return -1.0f;
       }
     }
     return t_max;
   });
-  add_leaf_work(w, leaf_work);
+  w->sphere_tests += sphere_tests;
+  w->sphere_hits += sphere_hits;
   return found;
 }
 
