@@ -1,6 +1,7 @@
 // The single-ray kernel's shortcuts give the full computation's answers bit for bit: the
-// sphere test's early out (a sphere behind an outside origin) and its any-hit form (no
-// division when q is a root). The reference routine below is the test as it was before.
+// sphere test's early out (a sphere behind an outside origin) and the any-hit sphere_occludes
+// (no division when q is a root). The reference routine below is the test as it was before
+// the early out: a second copy on purpose, the oracle the shortcuts are checked against.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -10,7 +11,7 @@
 namespace cellrt::tracer {
 namespace {
 
-// intersect_sphere without the early out and the any-hit shortcut.
+// intersect_sphere without the early out.
 float reference_sphere(const Ray& ray, const BlobSphere& s, float t_max) {
   const Vec3 f = ray.origin - s.center;
   const float b = dot(f, ray.dir);
