@@ -130,6 +130,39 @@ double run_efficiency(const host::RunStats& stats, int n) {
   return busy / (double(n) * double(stats.total_cycles));
 }
 
+namespace {
+
+// RenderOptions::fit_tree_to_ls: `*tree` and `*blob` (the SAH's, larger than `budget`) are
+// replaced by a tree built to fit the LS when its SAH cost is at most kLsFitMaxSahRatio times
+// theirs; `*result` records which happened. The rest of the blob does not depend on the tree;
+// the slack covers two sections' 128-byte alignment. A tree the budget cannot hold at all is
+// not tried.
+void fit_tree_to_ls(const Scene& scene, const KdBuildOptions& build_options, uint32_t budget, KdTree* tree,
+                    SceneBlob* blob, RenderResult* result) {
+  const uint64_t sections = scene_blob_min_bytes(scene, false);
+  const uint64_t rest = sections + 256;
+  const uint64_t least_tree = scene_blob_min_bytes(scene, true) - sections;
+  if (budget <= rest || budget - rest < least_tree) return;
+  KdBuildOptions fit = build_options;
+  fit.max_tree_bytes = std::min<uint64_t>(build_options.max_tree_bytes, budget - rest);
+  KdTree fitted;
+  SceneBlob fitted_blob = build_scene_blob(scene, true, &fitted, fit);
+  if (fitted_blob.size() > budget) return;
+  const double unfitted_cost = kdtree_stats(*tree).sah_cost;
+  const double fitted_cost = kdtree_stats(fitted).sah_cost;
+  if (fitted_cost > kLsFitMaxSahRatio * unfitted_cost) {
+    result->refused_fitted_sah_cost = fitted_cost;
+    return;
+  }
+  result->tree_fitted_to_ls = true;
+  result->unfitted_tree_bytes = tree->bytes();
+  result->unfitted_sah_cost = unfitted_cost;
+  *tree = std::move(fitted);
+  *blob = std::move(fitted_blob);
+}
+
+}  // namespace
+
 uint32_t check_scene_fits(const Scene& scene, const RenderOptions& opt, uint32_t* image_bytes) {
   // LS left for the scene blob: 256 KiB minus the program image (rounded to a line, as the
   // arena starts there) and the stack reserve.
@@ -227,28 +260,8 @@ RenderResult render_on_machine(const Scene& scene, const RenderOptions& opt) {
   }
   SceneBlob blob = build_scene_blob(scene, accel == kAccelKdTree, &tree, build_options);
   if (accel == kAccelKdTree && opt.fit_tree_to_ls && opt.ppe_ls_check && opt.force_cache_ls_bytes == 0 &&
-      blob.size() > budget && !tree.nodes.empty()) {
-    // The rest of the blob does not depend on the tree; the slack covers two sections' 128-byte
-    // alignment. A tree the budget cannot hold at all is not tried.
-    const uint64_t rest = scene_blob_min_bytes(scene, false) + 256;
-    const uint64_t least_tree = scene_blob_min_bytes(scene, true) - scene_blob_min_bytes(scene, false);
-    if (budget > rest && budget - rest >= least_tree) {
-      KdBuildOptions fit = build_options;
-      fit.max_tree_bytes = std::min<uint64_t>(build_options.max_tree_bytes, budget - rest);
-      KdTree fitted;
-      SceneBlob fitted_blob = build_scene_blob(scene, true, &fitted, fit);
-      const double unfitted_cost = kdtree_stats(tree).sah_cost;
-      if (fitted_blob.size() <= budget && kdtree_stats(fitted).sah_cost <= kLsFitMaxSahRatio * unfitted_cost) {
-        result.tree_fitted_to_ls = true;
-        result.unfitted_tree_bytes = tree.bytes();
-        result.unfitted_sah_cost = unfitted_cost;
-        tree = std::move(fitted);
-        blob = std::move(fitted_blob);
-      } else if (fitted_blob.size() <= budget) {
-        result.refused_fitted_sah_cost = kdtree_stats(fitted).sah_cost;
-      }
-    }
-  }
+      blob.size() > budget && !tree.nodes.empty())
+    fit_tree_to_ls(scene, build_options, budget, &tree, &blob, &result);
   result.build_seconds = seconds_since(t_build);
   result.blob_bytes = blob.size();
   result.kd_nodes = static_cast<uint32_t>(tree.nodes.size());
